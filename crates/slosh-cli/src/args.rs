@@ -212,7 +212,7 @@ pub struct FlyArgs {
     pub no_timeline_json: bool,
 }
 
-/// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `tank_input::resolve`
+/// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`
 /// (not by clap), so that a missing value gets the same one-line error as a wrong one.
 #[derive(Debug, Args)]
 pub struct TankStateArgs {
@@ -259,7 +259,7 @@ pub struct TankStateArgs {
 }
 
 /// Damping of the first slosh mode (crates/slosh/src/damping): smooth wall and ring baffles. Checked by
-/// `damping_input::resolve`.
+/// `input::damping::resolve`.
 #[derive(Debug, Args, Default)]
 pub struct DampingArgs {
     /// Smooth-wall damping: none, smooth-wall (Mikishev & Dorozhkin; the sphere's fit for a sphere), or stephens

@@ -1,30 +1,11 @@
 //! `slosh`: propellant slosh models from the command line. Parses, calls the library, writes; nothing else.
 
 mod args;
-mod compare;
-mod damping_input;
-mod display_units;
-mod export;
-mod flight_input;
-mod fly;
-mod fly_plots;
-mod fly_report;
+mod commands;
 mod input;
-mod outdir;
 mod output;
-mod pitch;
 mod plot;
-mod progress;
 mod report;
-mod response;
-mod shape;
-mod shape_plots;
-mod stability;
-mod stability_plots;
-mod tank;
-mod tank_input;
-mod tf;
-mod tf_plots;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -32,6 +13,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use crate::args::{Cli, Command};
+use crate::commands::{compare, export, fly, pitch, response, shape, stability, tank, tf};
 use crate::input::CliError;
 
 fn main() -> ExitCode {

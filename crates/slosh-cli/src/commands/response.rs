@@ -5,17 +5,17 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
-use crate::damping_input::modal_damping;
+use crate::input::damping::modal_damping;
 use slosh::transfer::response::{Motion, ResponseSample, check_sine, time_response};
 use slosh::units::Dimension;
 
 use crate::args::ResponseArgs;
-use crate::display_units::UnitSystem;
+use crate::commands::tf::plots::response_figures;
+use crate::input::tank::resolve_model;
 use crate::input::{CliError, dimensionless, positive, quantity};
-use crate::outdir;
+use crate::output::display_units::UnitSystem;
+use crate::output::outdir;
 use crate::plot;
-use crate::tank_input::resolve_model;
-use crate::tf_plots::response_figures;
 
 pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
     let (tank, model) = resolve_model(&args.tank, &args.point)?;

@@ -4,7 +4,7 @@
 use slosh::transfer::BodePoint;
 use slosh::transfer::response::ResponseSample;
 
-use crate::display_units::UnitSystem;
+use crate::output::display_units::UnitSystem;
 use crate::plot::{Figure, MAX_POINTS, Series, Style, decimate};
 
 /// Bode data of one reaction at one frequency: fluid series (none for a true-shape tank), then N-mode model.

@@ -1,6 +1,8 @@
 //! `slosh stability`: the closed loop of vehicle, slosh and autopilot over a mission; tables, JSON, plots and a
 //! report, all or nothing.
 
+pub mod plots;
+
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -13,12 +15,13 @@ use slosh::control::{
 use slosh::mission::{FlyOptions, Mission, MissionError, Timeline};
 
 use crate::args::StabilityArgs;
-use crate::flight_input::{fly_options, load_autopilot, load_mission};
 use crate::input::CliError;
+use crate::input::flight::{fly_options, load_autopilot, load_mission};
 use crate::output::Staged;
-use crate::progress::Progress;
+use crate::output::outdir;
+use crate::output::progress::Progress;
+use crate::plot;
 use crate::report::{Report, Section, Table};
-use crate::{outdir, plot, stability_plots};
 
 const DEFAULT_PRESET: &str = "voyager-1973";
 
@@ -46,7 +49,7 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
     let mut progress = Progress::new(0);
     progress.at(0, "flying and analysing");
     let result = analyse_mission(&mission, &autopilot, fly, &args.step)?;
-    let figures = stability_plots::figures(&mission, &result);
+    let figures = plots::figures(&mission, &result);
     progress.set_total(2 + figures.len() + 1);
     progress.at(1, "stability.csv, poles.csv, stability.json");
     let staged = Staged::begin(&args.out)?;
@@ -347,7 +350,7 @@ fn report(
     mission: &Mission,
     result: &StabilitySweep,
     summaries: &[ManeuverStability],
-    figures: &[stability_plots::StabilityFigure],
+    figures: &[plots::StabilityFigure],
 ) -> Report {
     let mut report = Report::new(format!("slosh stability: {}", mission.name));
     let ap = &result.autopilot;
@@ -399,7 +402,7 @@ fn report(
 pub fn section(
     result: &StabilitySweep,
     summaries: &[ManeuverStability],
-    figures: &[stability_plots::StabilityFigure],
+    figures: &[plots::StabilityFigure],
 ) -> Section {
     let mut section = Section::new("Closed-loop stability");
     let unstable: usize = summaries.iter().map(|s| s.unstable_points).sum();

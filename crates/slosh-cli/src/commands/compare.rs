@@ -16,7 +16,7 @@ use slosh::mission::{FlyOptions, Mission, Role, fly, preset};
 use slosh::units::Dimension;
 
 use crate::args::CompareArgs;
-use crate::fly_plots::file_safe;
+use crate::commands::fly::plots::file_safe;
 use crate::input::{CliError, positive};
 use crate::plot::{Figure, MAX_POINTS, Series, Style, decimate, write_svg_and_png};
 

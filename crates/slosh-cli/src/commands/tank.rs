@@ -10,7 +10,7 @@ use slosh::regime::{Regime, bond_number};
 
 use crate::args::TankArgs;
 use crate::input::CliError;
-use crate::tank_input::{ResolvedTank, apply_damping, resolve};
+use crate::input::tank::{ResolvedTank, apply_damping, resolve};
 use slosh::capillary::frequency_ratio;
 
 /// What `slosh tank --json` prints. The schema is documented in README.md ("`slosh tank --json`").

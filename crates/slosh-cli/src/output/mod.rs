@@ -8,6 +8,10 @@
 //!
 //! Dropping a [`Staged`] without committing removes the staging directory, so an error return (`?`) cleans up.
 
+pub mod display_units;
+pub mod outdir;
+pub mod progress;
+
 use std::fs;
 use std::path::{Component, Path, PathBuf};
 

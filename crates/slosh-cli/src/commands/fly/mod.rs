@@ -1,5 +1,8 @@
 //! `slosh fly`: fly a mission and write its timeline and summary, all or nothing; `slosh presets`.
 
+pub mod plots;
+pub mod report;
+
 use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::Path;
@@ -9,12 +12,14 @@ use slosh::mission::output::{SummaryRecord, TimelineRecord, write_timeline_csv};
 use slosh::mission::{Mission, Timeline, presets};
 
 use crate::args::FlyArgs;
-use crate::display_units::UnitSystem;
-use crate::flight_input::{fly_mission, fly_options, load_autopilot, load_mission};
+use crate::commands::stability;
 use crate::input::CliError;
+use crate::input::flight::{fly_mission, fly_options, load_autopilot, load_mission};
 use crate::output::Staged;
-use crate::progress::Progress;
-use crate::{fly_plots, fly_report, outdir, plot, stability, stability_plots};
+use crate::output::display_units::UnitSystem;
+use crate::output::outdir;
+use crate::output::progress::Progress;
+use crate::plot;
 
 const DEFAULT_PRESET: &str = "voyager-1973";
 
@@ -134,9 +139,9 @@ fn write_outputs(
     timeline_json: bool,
     progress: &mut Progress,
 ) -> Result<usize, CliError> {
-    let figures = fly_plots::figures(mission, timeline, units);
+    let figures = plots::figures(mission, timeline, units);
     let loop_figures: Vec<_> = closed_loop.map_or_else(Vec::new, |c| {
-        let mut figures = stability_plots::figures(mission, &c.result);
+        let mut figures = stability::plots::figures(mission, &c.result);
         for figure in &mut figures {
             figure.stem = format!("stability-{}", figure.stem);
         }
@@ -162,7 +167,7 @@ fn write_outputs(
         )?;
     }
     progress.at(progress.total() - 1, "report.html");
-    let mut report = fly_report::report(mission, timeline, units, &figures);
+    let mut report = report::report(mission, timeline, units, &figures);
     if let Some(closed_loop) = closed_loop {
         let mut section =
             stability::section(&closed_loop.result, &closed_loop.summaries, &loop_figures);

@@ -7,7 +7,7 @@ use slosh::export::basilisk::{BasiliskOptions, export};
 use slosh::mission::MissionError;
 
 use crate::args::{BasiliskArgs, ExportCommand};
-use crate::flight_input::{fly_mission, fly_options, load_mission};
+use crate::input::flight::{fly_mission, fly_options, load_mission};
 use crate::input::{CliError, dimensionless};
 use crate::output::write_file;
 

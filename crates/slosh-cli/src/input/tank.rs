@@ -9,7 +9,7 @@ use slosh::model::MechanicalModel;
 use slosh::units::Dimension;
 
 use crate::args::{DampingArgs, MissionPointArgs, TankStateArgs};
-use crate::damping_input::{self, WallShape};
+use crate::input::damping::{self, WallShape};
 use crate::input::{CliError, optional_positive, positive, quantity};
 
 /// A cylinder state with the fluid it holds, and which argument gave the fill (for error messages).
@@ -299,9 +299,8 @@ pub fn apply_damping(
     tank: &ResolvedTank,
     model: &mut MechanicalModel,
 ) -> Result<Vec<String>, CliError> {
-    let (spec, mut warnings) =
-        damping_input::resolve(args, WallShape::Cylinder, tank.state.radius_m)?;
-    warnings.extend(damping_input::apply_to(
+    let (spec, mut warnings) = damping::resolve(args, WallShape::Cylinder, tank.state.radius_m)?;
+    warnings.extend(damping::apply_to(
         model,
         &spec,
         tank.state.radius_m,

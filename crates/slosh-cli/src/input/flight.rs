@@ -7,8 +7,8 @@ use slosh::control::Autopilot;
 use slosh::mission::{FlyOptions, Mission, MissionError, Timeline, fly, preset, presets};
 use slosh::units::Dimension;
 
+use crate::input::tank::check_modes;
 use crate::input::{CliError, positive};
-use crate::tank_input::check_modes;
 
 /// The mission file if one is given, else the named preset, else `default` (a preset name); with neither and no
 /// default, an input error (clap normally requires one of them; this keeps a wrong call exit 2, not a panic).

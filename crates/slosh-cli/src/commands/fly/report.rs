@@ -3,8 +3,8 @@
 
 use slosh::mission::{EndCondition, ManeuverKind, Mission, TankShape, Timeline};
 
-use crate::display_units::{Scale, UnitSystem};
-use crate::fly_plots::FlyFigure;
+use crate::commands::fly::plots::FlyFigure;
+use crate::output::display_units::{Scale, UnitSystem};
 use crate::report::{Report, Section, Table};
 
 pub fn report(

@@ -9,7 +9,7 @@
 use slosh::mission::{Mission, Role, Timeline, TimelineRow};
 use slosh::model::MechanicalModel;
 
-use crate::display_units::{Scale, UnitSystem};
+use crate::output::display_units::{Scale, UnitSystem};
 use crate::plot::{Figure, MAX_POINTS, Series, Style, decimate};
 
 /// One figure as written: `plots/{stem}.svg` and `.png`, and in the report under its caption.

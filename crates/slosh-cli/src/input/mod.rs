@@ -1,5 +1,9 @@
 //! Turning command-line text into validated SI values, and the one-line errors when that fails.
 
+pub mod damping;
+pub mod flight;
+pub mod tank;
+
 use std::fmt;
 
 use slosh::InputError;

@@ -13,8 +13,8 @@ use slosh::transfer::{BodePoint, ModalDamping, Reaction, log_frequencies};
 use slosh::units::Dimension;
 
 use crate::args::{FieldKind, FixedHeightKind, PitchArgs};
+use crate::input::tank::resolve_model;
 use crate::input::{CliError, dimensionless, quantity};
-use crate::tank_input::resolve_model;
 
 #[derive(Debug, Serialize)]
 struct PitchReport {

@@ -1,5 +1,7 @@
 //! `slosh tf`: transfer functions of the fluid and of the N-mode model; Bode data and the state space.
 
+pub mod plots;
+
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -16,13 +18,13 @@ use slosh::transfer::{
 use slosh::units::Dimension;
 
 use crate::args::{InputKind, TfArgs};
-use crate::damping_input::modal_damping;
-use crate::display_units::UnitSystem;
+use crate::commands::tf::plots::{BodePair, bode_figures};
+use crate::input::damping::modal_damping;
+use crate::input::tank::{ResolvedTank, resolve_model};
 use crate::input::{CliError, dimensionless, quantity};
-use crate::outdir;
+use crate::output::display_units::UnitSystem;
+use crate::output::outdir;
 use crate::plot;
-use crate::tank_input::{ResolvedTank, resolve_model};
-use crate::tf_plots::{BodePair, bode_figures};
 
 #[derive(Debug, Serialize)]
 struct TfReport {

@@ -1,5 +1,7 @@
 //! `slosh shape`: any axisymmetric tank by the numerical solver (issue #5), one fill or a sweep, table, JSON or CSV.
 
+pub mod plots;
+
 use std::io::Write;
 
 use serde::Serialize;
@@ -10,9 +12,8 @@ use slosh::units::{Dimension, parse_quantity};
 use slosh::{InputError, MechanicalModel};
 
 use crate::args::ShapeArgs;
-use crate::damping_input::{self, WallShape};
+use crate::input::damping::{self, WallShape};
 use crate::input::{CliError, positive, quantity};
-use crate::shape_plots;
 
 /// One fill of `slosh shape --json`: the model (SI, heights from the free surface, positive up) and its error
 /// estimate (absolute, same units).
@@ -73,7 +74,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
         _ => WallShape::Other,
     };
     let radius_m = tank.max_radius_m();
-    let (damping, mut warnings) = damping_input::resolve(&args.damping, wall_shape, radius_m)?;
+    let (damping, mut warnings) = damping::resolve(&args.damping, wall_shape, radius_m)?;
     let fluid = match &args.fluid {
         Some(name) => find_fluid(name).map(|entry| entry.fluid()),
         None => None,
@@ -100,7 +101,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
                     "needs the liquid's viscosity: give --fluid NAME",
                 ));
             }
-            for warning in damping_input::apply_to(&mut result.model, &damping, radius_m, &fluid)? {
+            for warning in damping::apply_to(&mut result.model, &damping, radius_m, &fluid)? {
                 if !warnings.contains(&warning) {
                     warnings.push(warning);
                 }
@@ -123,9 +124,8 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
         file.flush()?;
         if reports.len() > 1 {
             let models: Vec<MechanicalModel> = reports.iter().map(|r| r.model.clone()).collect();
-            let figures =
-                shape_plots::figures(&models, tank.height_m(), tank.max_radius_m(), &args.tank);
-            shape_plots::write(dir, &figures).map_err(CliError::Plot)?;
+            let figures = plots::figures(&models, tank.height_m(), tank.max_radius_m(), &args.tank);
+            plots::write(dir, &figures).map_err(CliError::Plot)?;
         }
     }
     let mut out = std::io::stdout().lock();

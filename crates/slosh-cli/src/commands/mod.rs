@@ -1,0 +1,13 @@
+//! One room per subcommand: each file (or folder, when the command has its own plots or report) holds the command's
+//! `run` and what only it uses. Shared parsing lives in `crate::input`, staged output and progress in
+//! `crate::output`, figures in `crate::plot`, the HTML page in `crate::report`.
+
+pub mod compare;
+pub mod export;
+pub mod fly;
+pub mod pitch;
+pub mod response;
+pub mod shape;
+pub mod stability;
+pub mod tank;
+pub mod tf;
