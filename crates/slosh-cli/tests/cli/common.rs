@@ -48,21 +48,19 @@ pub fn refused(out: &Output, needles: &[&str]) {
     }
 }
 
-/// The Python in `env_var` (else `python3`) if it can import `module`. Without it the test is skipped with a note,
-/// except under CI (`CI` set), whose `.ci/run` installs it: there a missing module is a failure.
-pub fn python_with(env_var: &str, module: &str) -> Option<String> {
+/// The Python in `env_var` (else `python3`), which must import `module`. Tests that need one are
+/// `#[ignore = "external: ..."]`: plain `cargo test` lists them as ignored at the end of the run, and `bash .ci/run`
+/// installs the tools and runs them with `--include-ignored`, where a missing module fails with the command that
+/// installs it.
+pub fn python_with(env_var: &str, module: &str, install: &str) -> String {
     let python = std::env::var(env_var).unwrap_or_else(|_| "python3".into());
     let available = Command::new(&python)
         .args(["-c", &format!("import {module}")])
         .output()
         .is_ok_and(|o| o.status.success());
-    if available {
-        return Some(python);
-    }
     assert!(
-        std::env::var("CI").is_err(),
-        "CI must provide {module} (set {env_var} to a Python that has it)"
+        available,
+        "{python} cannot import {module}: run `{install}` and set {env_var} to that Python (bash .ci/run does both)"
     );
-    eprintln!("skipped: {module} not importable by {python} (set {env_var})");
-    None
+    python
 }

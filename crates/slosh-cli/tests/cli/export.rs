@@ -210,13 +210,13 @@ fn missing_positions_and_bad_options_are_input_errors() {
 /// m = M (1 − ω²/ω_c²) amplifies the two frequency errors by 2M/m each: tolerance 4 (M/m) · 1e-5. Masses read back
 /// and the centre of mass are sums: 1e-9 (relative; metres for positions).
 #[test]
+#[ignore = "external: needs Basilisk (bash .ci/run installs it)"]
 fn basilisk_free_slosh_has_our_frequency_and_mass() {
-    let Some(python) = python_with(
+    let python = python_with(
         "SLOSH_BSK_PYTHON",
         "Basilisk.simulation.linearSpringMassDamper",
-    ) else {
-        return;
-    };
+        "python3 -m venv /tmp/slosh-ci-bsk-venv && /tmp/slosh-ci-bsk-venv/bin/pip install bsk==2.12.1",
+    );
     let dir = scratch("bsk");
     export(&dir, &["--step", "60s"]);
     let result_path = dir.join("result.json");

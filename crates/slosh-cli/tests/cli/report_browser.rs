@@ -2,8 +2,9 @@
 //! loads its report.html from disk, and every `<svg data-figure>` must have been laid out with a non-zero size and
 //! non-empty drawn content.
 //!
-//! Chromium comes from Debian's `chromium` package (`.ci/run` installs it). Without it this test fails, so a missing
-//! install never passes silently; `SLOSH_SKIP_BROWSER=1` skips it on purpose. `SLOSH_CHROMIUM` names another binary.
+//! Chromium comes from Debian's `chromium` package (`.ci/run` installs it). The test is `#[ignore]`d, so plain
+//! `cargo test` lists it as ignored; `bash .ci/run` runs it, and without Chromium it fails with the command that
+//! installs it. `SLOSH_CHROMIUM` names another binary.
 
 use std::collections::BTreeSet;
 use std::fs::File;
@@ -27,20 +28,16 @@ document.getElementById('render-check').textContent = rows.join('\n');
 
 const TIMEOUT: Duration = Duration::from_secs(90);
 
-fn chromium() -> Option<PathBuf> {
-    if std::env::var("SLOSH_SKIP_BROWSER").as_deref() == Ok("1") {
-        return None;
-    }
+fn chromium() -> PathBuf {
     let path = std::env::var_os("SLOSH_CHROMIUM")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
     assert!(
         path.exists(),
-        "headless Chromium not found at {}: install it (apt-get install -y chromium), point SLOSH_CHROMIUM at it, \
-         or set SLOSH_SKIP_BROWSER=1 to skip the browser test",
+        "headless Chromium not found at {}: install it (apt-get install -y chromium) or point SLOSH_CHROMIUM at it",
         path.display()
     );
-    Some(path)
+    path
 }
 
 /// What Chromium printed, and whether it exited 0.
@@ -105,11 +102,9 @@ fn figure_ids(html: &str) -> BTreeSet<String> {
 }
 
 #[test]
+#[ignore = "external: needs Chromium (bash .ci/run installs it)"]
 fn report_renders_every_figure_in_headless_chromium() {
-    let Some(chromium) = chromium() else {
-        eprintln!("SLOSH_SKIP_BROWSER=1: browser test skipped");
-        return;
-    };
+    let chromium = chromium();
     // Kept under target/ after the run, so a failure can be looked at (report.html, screenshot.png).
     let work = Path::new(env!("CARGO_TARGET_TMPDIR")).join("report_browser");
     let _ = std::fs::remove_dir_all(&work);

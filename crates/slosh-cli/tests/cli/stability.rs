@@ -251,12 +251,15 @@ fn a_coast_is_not_analysed_and_says_why() {
 /// matches every eigenvalue one to one with `stability.json`'s poles at every point, within 1e-6 of |λ| (floor
 /// 1e-9). One mode per tank and `--modes 3`. The same script with the rail-load term left out must fail, so the
 /// comparison can tell a missing term. Runs with the Python in `SLOSH_PYTHON` (the python-control venv of `.ci/run`,
-/// which has numpy); skipped with a note where it has no numpy, a failure under `CI` ([`python_with`]).
+/// which has numpy); ignored by plain `cargo test` ([`python_with`]).
 #[test]
+#[ignore = "external: needs numpy (bash .ci/run installs it)"]
 fn closed_loop_poles_match_an_independent_python_derivation() {
-    let Some(python) = python_with("SLOSH_PYTHON", "numpy") else {
-        return;
-    };
+    let python = python_with(
+        "SLOSH_PYTHON",
+        "numpy",
+        "python3 -m venv /tmp/slosh-ci-venv && /tmp/slosh-ci-venv/bin/pip install control",
+    );
     let script =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/stability_crosscheck.py");
     let dir = scratch("crosscheck");

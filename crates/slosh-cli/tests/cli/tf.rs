@@ -390,12 +390,15 @@ fn response_from_csv_samples_and_warnings() {
 }
 
 /// The generated python-control snippet gives the same frequency response as our state space. Runs where
-/// python-control is importable (`SLOSH_PYTHON`, else `python3`); CI installs it, and there a missing module fails.
+/// python-control is importable (`SLOSH_PYTHON`, else `python3`); ignored by plain `cargo test` ([`python_with`]).
 #[test]
+#[ignore = "external: needs python-control (bash .ci/run installs it)"]
 fn python_control_snippet_reproduces_our_frequency_response() {
-    let Some(python) = python_with("SLOSH_PYTHON", "control") else {
-        return;
-    };
+    let python = python_with(
+        "SLOSH_PYTHON",
+        "control",
+        "python3 -m venv /tmp/slosh-ci-venv && /tmp/slosh-ci-venv/bin/pip install control",
+    );
     let dir = scratch("pyctl");
     let out = dir.join("tf");
     let output = run(&with(
