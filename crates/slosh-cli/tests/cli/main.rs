@@ -5,6 +5,7 @@ mod common;
 
 mod coast;
 mod compare;
+mod docs;
 mod export;
 mod fly;
 mod pitch;
