@@ -67,8 +67,8 @@ pub struct StabilityArgs {
     /// Output directory; replaced as a whole when the analysis succeeds, untouched when it fails.
     #[arg(long, default_value = "slosh-stability")]
     pub out: std::path::PathBuf,
-    /// Number of lateral slosh modes per tank in the vehicle model.
-    #[arg(long, default_value_t = 1)]
+    /// Number of lateral slosh modes per tank in the vehicle model (3, as `slosh fly`, so both give the same margins).
+    #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Output time step, with a unit (e.g. 1s). The end of every burn is analysed as well.
     #[arg(long, default_value = "1s", allow_hyphen_values = true)]

@@ -276,6 +276,35 @@ fn normalise_unit(unit: &str) -> String {
     key
 }
 
+impl Dimension {
+    /// Every dimension a quantity can have, in the order the guide lists them.
+    pub const ALL: [Dimension; 13] = [
+        Dimension::Length,
+        Dimension::Area,
+        Dimension::Volume,
+        Dimension::Mass,
+        Dimension::Force,
+        Dimension::Acceleration,
+        Dimension::Velocity,
+        Dimension::Density,
+        Dimension::SurfaceTension,
+        Dimension::KinematicViscosity,
+        Dimension::Time,
+        Dimension::AngularRate,
+        Dimension::MomentOfInertia,
+    ];
+
+    /// The unit symbols accepted for this dimension, as matched (lower case, `*` and `·` dropped): the guide's table
+    /// of units is tested against this list.
+    pub fn unit_symbols(self) -> Vec<&'static str> {
+        UNITS
+            .iter()
+            .filter(|(_, d, _)| *d == self)
+            .map(|(symbol, ..)| *symbol)
+            .collect()
+    }
+}
+
 fn known_units(dimension: Dimension) -> String {
     UNITS
         .iter()

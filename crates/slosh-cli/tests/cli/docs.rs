@@ -110,7 +110,8 @@ fn run(args: &[String], dir: &Path) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     let dir_text = format!("{}/", dir.display());
-    String::from_utf8_lossy(&out.stdout).replace(&dir_text, "/tmp/slosh-")
+    let repo_text = format!("{}/", repo().display());
+    String::from_utf8_lossy(&out.stdout).replace(&dir_text, "/tmp/slosh-").replace(&repo_text, "")
 }
 
 /// Checks every output block of one file; returns how many were checked and what differed.
@@ -212,4 +213,52 @@ fn printed_outputs_in_the_guide_are_the_tools() {
         checked >= 5,
         "only {checked} output blocks found: the block rule no longer matches the guide"
     );
+}
+
+/// The guide's table of units lists exactly the units the parser accepts, dimension by dimension.
+#[test]
+fn units_table_in_the_guide_is_the_parsers() {
+    let text = std::fs::read_to_string(repo().join("docs/commands/tank.md")).unwrap();
+    for dimension in slosh::units::Dimension::ALL {
+        let row = text
+            .lines()
+            .find(|l| l.starts_with(&format!("| {} |", dimension)))
+            .unwrap_or_else(|| panic!("docs/commands/tank.md has no units row for {}", dimension));
+        // The symbols, without parenthesised notes; compared as the parser matches them.
+        let mut cell = String::new();
+        let mut depth = 0;
+        for c in row.split('|').nth(2).unwrap().chars() {
+            match c {
+                '(' => depth += 1,
+                ')' => depth -= 1,
+                _ if depth == 0 => cell.push(c),
+                _ => {}
+            }
+        }
+        let listed: Vec<String> = cell
+            .split(',')
+            .map(|u| u.trim().replace("\\*", "").to_lowercase())
+            .filter(|u| !u.is_empty())
+            .collect();
+        let mut listed_sorted = listed.clone();
+        listed_sorted.sort();
+        let mut accepted: Vec<String> = dimension.unit_symbols().iter().map(|u| u.to_string()).collect();
+        accepted.sort();
+        assert_eq!(listed_sorted, accepted, "units of {} in docs/commands/tank.md", dimension);
+    }
+}
+
+/// The guide's fluid table lists every name and alias `--fluid` accepts.
+#[test]
+fn fluid_table_in_the_guide_lists_every_name_and_alias() {
+    let text = std::fs::read_to_string(repo().join("docs/commands/fluids.md")).unwrap();
+    for entry in slosh::fluid::builtin_fluids() {
+        let row = text
+            .lines()
+            .find(|l| l.starts_with(&format!("| `{}` |", entry.name)))
+            .unwrap_or_else(|| panic!("docs/commands/fluids.md has no row for {}", entry.name));
+        for alias in &entry.aliases {
+            assert!(row.contains(&format!("`{alias}`")), "alias {alias} of {} missing: {row}", entry.name);
+        }
+    }
 }

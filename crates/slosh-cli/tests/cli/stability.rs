@@ -79,7 +79,8 @@ fn default_preset_writes_every_output() {
             .unwrap();
     let points = json["points"].as_array().unwrap();
     assert_eq!(points.len(), 787);
-    assert_eq!(points[0]["n_states"], 12);
+    // θ, θ̇, δ, ∫θ and 4 tanks x 3 modes (the default, as `slosh fly`) x 2
+    assert_eq!(points[0]["n_states"], 28);
     let csv = std::fs::read_to_string(dir.join("out/stability.csv")).unwrap();
     assert_eq!(csv.lines().count(), 788);
     assert!(csv.lines().next().unwrap().contains("zeta_fuel-1_1"));
