@@ -17,6 +17,17 @@
 
 use serde::Serialize;
 
+/// Exact logarithmic decrement of a free decay, δ = 2πζ/√(1 − ζ²), for 0 ≤ ζ < 1 (the oscillator
+/// ẍ + 2ζωẋ + ω²x = 0; tested against its inverse and the small-ζ form in `damping`).
+pub fn log_decrement(zeta: f64) -> f64 {
+    std::f64::consts::TAU * zeta / (1.0 - zeta * zeta).sqrt()
+}
+
+/// Inverse of [`log_decrement`]: ζ = δ/√(4π² + δ²).
+pub fn zeta_from_log_decrement(log_decrement: f64) -> f64 {
+    log_decrement / (std::f64::consts::TAU.powi(2) + log_decrement * log_decrement).sqrt()
+}
+
 /// One lateral slosh mode of the spring–mass model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SloshMode {
@@ -56,9 +67,9 @@ impl SloshMode {
         2.0 * self.damping_ratio * self.mass_kg * self.omega_rad_s
     }
 
-    /// Logarithmic decrement δ_n = 2πζ_n/√(1 − ζ_n²) of this mode's free decay ([`crate::damping::log_decrement`]).
+    /// Logarithmic decrement δ_n = 2πζ_n/√(1 − ζ_n²) of this mode's free decay ([`log_decrement`]).
     pub fn log_decrement(&self) -> f64 {
-        crate::damping::log_decrement(self.damping_ratio)
+        log_decrement(self.damping_ratio)
     }
 }
 

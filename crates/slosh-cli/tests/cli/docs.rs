@@ -111,7 +111,9 @@ fn run(args: &[String], dir: &Path) -> String {
     );
     let dir_text = format!("{}/", dir.display());
     let repo_text = format!("{}/", repo().display());
-    String::from_utf8_lossy(&out.stdout).replace(&dir_text, "/tmp/slosh-").replace(&repo_text, "")
+    String::from_utf8_lossy(&out.stdout)
+        .replace(&dir_text, "/tmp/slosh-")
+        .replace(&repo_text, "")
 }
 
 /// Checks every output block of one file; returns how many were checked and what differed.
@@ -242,9 +244,17 @@ fn units_table_in_the_guide_is_the_parsers() {
             .collect();
         let mut listed_sorted = listed.clone();
         listed_sorted.sort();
-        let mut accepted: Vec<String> = dimension.unit_symbols().iter().map(|u| u.to_string()).collect();
+        let mut accepted: Vec<String> = dimension
+            .unit_symbols()
+            .iter()
+            .map(|u| u.to_string())
+            .collect();
         accepted.sort();
-        assert_eq!(listed_sorted, accepted, "units of {} in docs/commands/tank.md", dimension);
+        assert_eq!(
+            listed_sorted, accepted,
+            "units of {} in docs/commands/tank.md",
+            dimension
+        );
     }
 }
 
@@ -258,7 +268,11 @@ fn fluid_table_in_the_guide_lists_every_name_and_alias() {
             .find(|l| l.starts_with(&format!("| `{}` |", entry.name)))
             .unwrap_or_else(|| panic!("docs/commands/fluids.md has no row for {}", entry.name));
         for alias in &entry.aliases {
-            assert!(row.contains(&format!("`{alias}`")), "alias {alias} of {} missing: {row}", entry.name);
+            assert!(
+                row.contains(&format!("`{alias}`")),
+                "alias {alias} of {} missing: {row}",
+                entry.name
+            );
         }
     }
 }

@@ -44,6 +44,7 @@
 pub mod fluid_series;
 pub mod pitch;
 mod pitch_fast;
+mod pitch_series;
 
 use crate::bessel::bessel_j_prime_zeros;
 use crate::error::{InputError, require_positive};

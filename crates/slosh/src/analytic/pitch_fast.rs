@@ -28,7 +28,7 @@
 //!   tanh(ξ₁h/2a) is the mode-1 `tanh(x/2)` that [`super::CylinderModes::model_into`] has already computed for
 //!   Eq. (25), passed in so that the deep path costs no exponential either.
 
-use super::pitch::{liquid_pitch_inertia_per_mass_series, w_sum_from_second};
+use super::pitch_series::{liquid_pitch_inertia_per_mass_series, w_sum_from_second};
 use std::sync::OnceLock;
 
 /// Below this t = h/a, the shallow asymptotic sum; a power of two, so that octaves start on it.

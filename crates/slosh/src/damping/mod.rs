@@ -34,15 +34,8 @@ use crate::model::{DampingSource, MechanicalModel, WallCorrelation};
 
 pub use baffle::RingBaffle;
 
-/// Exact logarithmic decrement of a free decay, δ = 2πζ/√(1 − ζ²), for 0 ≤ ζ < 1.
-pub fn log_decrement(zeta: f64) -> f64 {
-    std::f64::consts::TAU * zeta / (1.0 - zeta * zeta).sqrt()
-}
-
-/// Inverse of [`log_decrement`]: ζ = δ/√(4π² + δ²).
-pub fn zeta_from_log_decrement(log_decrement: f64) -> f64 {
-    log_decrement / (std::f64::consts::TAU.powi(2) + log_decrement * log_decrement).sqrt()
-}
+// The δ ↔ ζ identities live with the model that carries ζ (one room below this one).
+pub use crate::model::{log_decrement, zeta_from_log_decrement};
 
 /// Galileo number Ga = √(g R³)/ν (Dodge 2000 ch. 2): the ratio of gravity-wave to viscous time scales whose
 /// inverse square root, Ga^{-1/2} = √(ν/√(g R³)) = ν^{1/2} R^{-3/4} g^{-1/4}, sets smooth-wall damping.
