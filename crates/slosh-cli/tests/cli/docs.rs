@@ -276,3 +276,117 @@ fn fluid_table_in_the_guide_lists_every_name_and_alias() {
         }
     }
 }
+
+/// mdBook's anchor for a heading: lower case, spaces to `-`, only alphanumerics, `-` and `_` kept.
+fn slug(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+fn anchors(text: &str) -> Vec<String> {
+    let mut in_code = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+        } else if !in_code && line.starts_with('#') {
+            out.push(slug(line.trim_start_matches('#').replace('`', "").as_str()));
+        }
+    }
+    out
+}
+
+/// The targets of `[text](target)` links outside code, with their line numbers.
+fn links(text: &str) -> Vec<(usize, String)> {
+    let mut in_code = false;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+            continue;
+        }
+        if in_code {
+            continue;
+        }
+        let mut rest = line;
+        while let Some(at) = rest.find("](") {
+            let after = &rest[at + 2..];
+            let Some(end) = after.find(')') else { break };
+            out.push((i + 1, after[..end].to_string()));
+            rest = &after[end..];
+        }
+    }
+    out
+}
+
+/// Every relative link of the README and the guide names a file that exists, and every `#anchor` a heading of its
+/// file; every chapter is in docs/SUMMARY.md. (What a link checker would do, as a test: CI has no network, and the
+/// book builder from PyPI has no link-check plugin.)
+#[test]
+fn every_link_in_the_guide_resolves() {
+    let mut files = vec![repo().join("README.md")];
+    let mut dirs = vec![repo().join("docs"), repo().join("examples")];
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "md") {
+                files.push(path);
+            }
+        }
+    }
+    let summary = std::fs::read_to_string(repo().join("docs/SUMMARY.md")).unwrap();
+    let mut broken = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap();
+        let in_docs = file.starts_with(repo().join("docs"));
+        if in_docs && !file.ends_with("SUMMARY.md") {
+            let relative = file
+                .strip_prefix(repo().join("docs"))
+                .unwrap()
+                .display()
+                .to_string();
+            if !summary.contains(&format!("]({relative})")) {
+                broken.push(format!("{}: not in docs/SUMMARY.md", file.display()));
+            }
+        }
+        for (line, target) in links(&text) {
+            if target.contains("://") || target.starts_with("mailto:") {
+                continue;
+            }
+            let (path_part, anchor) = match target.split_once('#') {
+                Some((p, a)) => (p, Some(a)),
+                None => (target.as_str(), None),
+            };
+            let resolved = if path_part.is_empty() {
+                file.clone()
+            } else {
+                file.parent().unwrap().join(path_part)
+            };
+            if !resolved.exists() {
+                broken.push(format!("{}:{line}: no file {target}", file.display()));
+                continue;
+            }
+            if let Some(anchor) = anchor {
+                let target_text = std::fs::read_to_string(&resolved).unwrap_or_default();
+                if !anchors(&target_text).iter().any(|a| a == anchor) {
+                    broken.push(format!(
+                        "{}:{line}: no heading #{anchor} in {}",
+                        file.display(),
+                        resolved.display()
+                    ));
+                }
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+}
