@@ -1,0 +1,136 @@
+//! The flat cylinder over NumPy arrays of states: one library call for the whole batch, the GIL released, no
+//! per-element Python work.
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use slosh::analytic::{CylinderModes, CylinderState};
+use slosh::{InputError, MechanicalModel};
+
+use crate::convert::value_error;
+
+/// The batch's outputs, structure of arrays: per state i and mode n, `omega_rad_s[i * N + n]`.
+struct BatchOut {
+    omega_rad_s: Vec<f64>,
+    mass_kg: Vec<f64>,
+    height_m: Vec<f64>,
+    liquid_mass_kg: Vec<f64>,
+    fixed_mass_kg: Vec<f64>,
+    fixed_height_m: Vec<f64>,
+    fixed_inertia_kg_m2: Vec<f64>,
+}
+
+impl BatchOut {
+    fn new(states: usize, n_modes: usize) -> Self {
+        let per_mode = vec![0.0; states * n_modes];
+        let per_state = vec![0.0; states];
+        Self {
+            omega_rad_s: per_mode.clone(),
+            mass_kg: per_mode.clone(),
+            height_m: per_mode,
+            liquid_mass_kg: per_state.clone(),
+            fixed_mass_kg: per_state.clone(),
+            fixed_height_m: per_state.clone(),
+            fixed_inertia_kg_m2: per_state,
+        }
+    }
+}
+
+/// The library's batch entry point for the flat cylinder: every state of the four slices into `out`, or the index
+/// of the first state the library refuses with its error. Today a loop over `CylinderModes::model_into` (no
+/// allocation per state); the library's slice-in/slice-out batch function replaces this body.
+fn cylinder_batch_into(
+    modes: &CylinderModes,
+    [radius, depth, accel, density]: [&[f64]; 4],
+    out: &mut BatchOut,
+) -> Result<(), (usize, InputError)> {
+    let n = modes.len();
+    let mut model = modes
+        .model(CylinderState {
+            radius_m: 1.0,
+            depth_m: 1.0,
+            accel_m_s2: 1.0,
+            density_kg_m3: 1.0,
+        })
+        .map_err(|e| (0, e))?;
+    for i in 0..radius.len() {
+        let state = CylinderState {
+            radius_m: radius[i],
+            depth_m: depth[i],
+            accel_m_s2: accel[i],
+            density_kg_m3: density[i],
+        };
+        modes.model_into(state, &mut model).map_err(|e| (i, e))?;
+        store(&model, i, n, out);
+    }
+    Ok(())
+}
+
+fn store(model: &MechanicalModel, i: usize, n: usize, out: &mut BatchOut) {
+    for (k, mode) in model.modes.iter().enumerate() {
+        out.omega_rad_s[i * n + k] = mode.omega_rad_s;
+        out.mass_kg[i * n + k] = mode.mass_kg;
+        out.height_m[i * n + k] = mode.height_from_surface_m;
+    }
+    out.liquid_mass_kg[i] = model.liquid_mass_kg;
+    out.fixed_mass_kg[i] = model.fixed_mass_kg;
+    out.fixed_height_m[i] = model.fixed_height_memo_from_surface_m;
+    out.fixed_inertia_kg_m2[i] = model.fixed_inertia_kg_m2;
+}
+
+/// The flat cylinder's N-mode model for every state of four equal-length float64 arrays (TM 33-306 Eqs. 22-26):
+/// a dict of arrays, per mode of shape (states, N) (`omega_rad_s`, `mass_kg`, `height_m` from the free surface,
+/// positive up) and per state of shape (states,) (`liquid_mass_kg`, `fixed_mass_kg`, `fixed_height_m` memo
+/// Eq. 26, `fixed_inertia_kg_m2`).
+#[pyfunction]
+#[pyo3(signature = (tank_radius_m, depth_m, accel_m_s2, density_kg_m3, n_modes=3))]
+pub fn cylinder_batch<'py>(
+    py: Python<'py>,
+    tank_radius_m: PyReadonlyArray1<'py, f64>,
+    depth_m: PyReadonlyArray1<'py, f64>,
+    accel_m_s2: PyReadonlyArray1<'py, f64>,
+    density_kg_m3: PyReadonlyArray1<'py, f64>,
+    n_modes: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let inputs = [
+        tank_radius_m.as_slice()?,
+        depth_m.as_slice()?,
+        accel_m_s2.as_slice()?,
+        density_kg_m3.as_slice()?,
+    ];
+    let states = inputs[0].len();
+    if inputs.iter().any(|a| a.len() != states) {
+        return Err(value_error(format!(
+            "tank_radius_m, depth_m, accel_m_s2, density_kg_m3: lengths {}, {}, {}, {} differ",
+            inputs[0].len(),
+            inputs[1].len(),
+            inputs[2].len(),
+            inputs[3].len()
+        )));
+    }
+    let modes = CylinderModes::new(n_modes).map_err(value_error)?;
+    let mut out = BatchOut::new(states, n_modes);
+    py.detach(|| cylinder_batch_into(&modes, inputs, &mut out))
+        .map_err(|(i, e)| value_error(format!("state {i}: {e}")))?;
+    let dict = PyDict::new(py);
+    for (name, values) in [
+        ("omega_rad_s", out.omega_rad_s),
+        ("mass_kg", out.mass_kg),
+        ("height_m", out.height_m),
+    ] {
+        let array = Array2::from_shape_vec((states, n_modes), values)
+            .map_err(value_error)?
+            .into_pyarray(py);
+        dict.set_item(name, array)?;
+    }
+    for (name, values) in [
+        ("liquid_mass_kg", out.liquid_mass_kg),
+        ("fixed_mass_kg", out.fixed_mass_kg),
+        ("fixed_height_m", out.fixed_height_m),
+        ("fixed_inertia_kg_m2", out.fixed_inertia_kg_m2),
+    ] {
+        dict.set_item(name, values.into_pyarray(py))?;
+    }
+    Ok(dict)
+}
