@@ -116,6 +116,8 @@ class SloshVehicle:
             model.radiusTankInit = 0.0
             tank.setTankModel(model)
             tank.setR_TB_B(_column(tank_record["fixed_position_b_m"]))
+            spacecraft.addStateEffector(tank)  # before its particles, as Basilisk requires
+            sim.AddModelToTask(task_name, tank)
             particles = []
             for p in self._parameters(tank_record):
                 particle = (linearSpringMassDamper.LinearSpringMassDamper() if scheme == "spring"
@@ -125,8 +127,6 @@ class SloshVehicle:
                 tank.pushFuelSloshParticle(particle)
                 spacecraft.addStateEffector(particle)
                 particles.append(particle)
-            spacecraft.addStateEffector(tank)
-            sim.AddModelToTask(task_name, tank)
             self.keep += [tank, model, *particles]
             self.tanks.append((tank, particles))
 
@@ -162,7 +162,7 @@ class SloshVehicle:
             if len(parameters) != len(particles):
                 raise ValueError(f"tank '{tank_record['tank']}': {len(parameters)} live modes at this time, the "
                                  f"vehicle was built with {len(particles)}")
-            self._state(tank.nameOfMassState).setState([[float(tank_record["fixed_mass_kg"])]])
+            self._state(tank.getNameOfMassState()).setState([[float(tank_record["fixed_mass_kg"])]])
             tank.setR_TB_B(_column(tank_record["fixed_position_b_m"]))
             for particle, p in zip(particles, parameters):
                 self._set(particle, p)

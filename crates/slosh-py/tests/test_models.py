@@ -1,0 +1,90 @@
+"""One tank: the Python models equal the CLI's JSON bit for bit (float ==, which is bitwise for finite values)."""
+
+import numpy as np
+import pytest
+
+import slosh
+
+# (radius m, depth m, accel m/s2, density kg/m3, modes): the memo's 51-in tanks at midcourse and retro, a shallow
+# pan, a deep column, a tiny tank at high g, one mode and many.
+TANKS = [
+    (0.6477, 0.8458, 0.5374, 1449.0, 3),
+    (0.6477, 1.2, 5.37, 900.0, 3),
+    (2.0, 0.05, 0.1, 1000.0, 5),
+    (0.3, 3.0, 9.80665, 1140.0, 2),
+    (0.01, 0.004, 50.0, 13500.0, 1),
+    (1.0, 0.7, 1.0, 1000.0, 12),
+]
+
+
+def tank_args(radius, depth, accel, density, modes):
+    return ["tank", "--radius", f"{radius!r}m", "--depth", f"{depth!r}m", "--accel", f"{accel!r}m/s2",
+            "--density", f"{density!r}kg/m3", "--surface-tension", "0.02N/m", "--modes", str(modes), "--json"]
+
+
+@pytest.mark.parametrize("tank", TANKS)
+def test_cylinder_model_equals_cli_tank_json(tank, cli_json):
+    cli = cli_json(*tank_args(*tank))
+    model = slosh.cylinder_model(*tank[:4], n_modes=tank[4]).to_dict()
+    assert model, "no keys"
+    for key, value in model.items():
+        assert cli[key] == value, key
+    assert [m["omega_rad_s"] for m in cli["modes"]] == list(slosh.cylinder_model(*tank[:4], tank[4]).omega_rad_s)
+
+
+def test_batch_equals_one_state_at_a_time():
+    radius, depth, accel, density, modes = map(np.array, zip(*[t for t in TANKS if t[4] == 3]))
+    batch = slosh.cylinder_batch(radius, depth, accel, density, n_modes=3)
+    for i, state in enumerate(zip(radius, depth, accel, density)):
+        model = slosh.cylinder_model(*map(float, state), n_modes=3)
+        assert list(batch["omega_rad_s"][i]) == list(model.omega_rad_s)
+        assert list(batch["mass_kg"][i]) == list(model.mass_kg)
+        assert list(batch["height_m"][i]) == list(model.height_from_surface_m)
+        assert batch["fixed_mass_kg"][i] == model.fixed_mass_kg
+        assert batch["fixed_height_m"][i] == model.fixed_height_memo_from_surface_m
+        assert batch["fixed_inertia_kg_m2"][i] == model.fixed_inertia_kg_m2
+        assert batch["liquid_mass_kg"][i] == model.liquid_mass_kg
+
+
+def test_batch_broadcasts_and_names_the_bad_state():
+    out = slosh.cylinder_batch(0.6477, np.linspace(0.1, 1.0, 7), 0.5374, 1449.0)
+    assert out["omega_rad_s"].shape == (7, 3) and out["fixed_mass_kg"].shape == (7,)
+    with pytest.raises(ValueError, match=r"^state 2: depth_m = -1: must be positive$"):
+        slosh.cylinder_batch(1.0, [0.5, 0.6, -1.0], 1.0, 1000.0)
+
+
+SHAPES = [
+    ("sphere", lambda: slosh.TankShape.sphere(1.0), ["--tank", "sphere", "--diameter", "2m"], 0.8),
+    ("capsule", lambda: slosh.TankShape.capsule(0.6477, 0.5), ["--tank", "capsule", "--diameter", "1.2954m",
+                                                               "--length", "0.5m"], 1.0),
+]
+
+
+@pytest.mark.parametrize("name,make,args,fill", SHAPES, ids=[s[0] for s in SHAPES])
+def test_true_shape_equals_cli_shape_json(name, make, args, fill, cli_json):
+    cli = cli_json("shape", *args, "--fill-height", f"{fill!r}m", "--accel", "1m/s2", "--density", "1000kg/m3",
+                   "--modes", "3", "--json")
+    report = cli[0] if isinstance(cli, list) else cli
+    model = slosh.shape_model(make(), 1.0, 1000.0, fill_height_m=fill, n_modes=3)
+    assert model.raw_dict() == report["model"]
+    assert model.error == report["error"]
+    assert (model.degree, model.elements) == (report["degree"], report["elements"])
+
+
+def test_fill_table_arrays_equal_its_models():
+    table = slosh.FillTable(slosh.TankShape.sphere(1.0), 0.1, 1.8, nodes=9, n_modes=2)
+    heights = np.linspace(0.2, 1.7, 5)
+    arrays = table.models(heights, 2.0, 1100.0)
+    for i, h in enumerate(heights):
+        model = table.model(float(h), 2.0, 1100.0)
+        assert list(arrays["omega_rad_s"][i]) == list(model.omega_rad_s)
+        assert arrays["fixed_mass_kg"][i] == model.fixed_mass_kg
+    assert set(table.error) == {"omega_relative", "mass_fraction", "height_m"}
+    with pytest.raises(ValueError, match="outside the fill table's range"):
+        table.model(1.9, 2.0, 1100.0)
+
+
+def test_quantity_reads_units_as_the_cli():
+    assert slosh.quantity("25.5in", "length") == 25.5 * 0.0254
+    with pytest.raises(ValueError):
+        slosh.quantity("25.5", "length")
