@@ -88,3 +88,16 @@ def test_quantity_reads_units_as_the_cli():
     assert slosh.quantity("25.5in", "length") == 25.5 * 0.0254
     with pytest.raises(ValueError):
         slosh.quantity("25.5", "length")
+
+
+def test_stubs_name_every_native_item():
+    import re
+
+    import slosh._slosh as native
+
+    from conftest import REPO
+
+    stub = (REPO / "crates/slosh-py/python/slosh/_slosh.pyi").read_text()
+    declared = set(re.findall(r"^(?:class|def) (\w+)", stub, flags=re.M)) | {"__version__"}
+    public = {name for name in dir(native) if not name.startswith("_")} | {"__version__"}
+    assert public == declared
