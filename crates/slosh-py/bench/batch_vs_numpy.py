@@ -36,8 +36,9 @@ def numpy_cylinder(radius, depth, accel, density, xi):
         sum_b += b_n
     fixed = 1.0 - sum_a
     b = 0.25 * radius * radius / depth - 0.5 * depth
-    return {"omega_rad_s": np.stack(omega, axis=1), "mass_kg": np.stack(masses, axis=1),
-            "height_m": np.stack(heights, axis=1), "fixed_mass_kg": mass * fixed,
+    # (states, N) views of (N, states) arrays, as slosh.cylinder_batch returns them
+    return {"omega_rad_s": np.stack(omega).T, "mass_kg": np.stack(masses).T,
+            "height_m": np.stack(heights).T, "fixed_mass_kg": mass * fixed,
             "fixed_height_m": (b - sum_b) / fixed}
 
 

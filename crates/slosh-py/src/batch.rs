@@ -10,14 +10,14 @@ use slosh::{InputError, MechanicalModel};
 
 use crate::convert::value_error;
 
-/// The batch's outputs, structure of arrays: per state i and mode n, `omega_rad_s[i * N + n]`.
+/// The batch's outputs in the library's batch layout: per-mode values mode-major (mode k of state i at
+/// `k * states + i`, an (N, states) array in C order), per-state values one per state.
 struct BatchOut {
     omega_rad_s: Vec<f64>,
     mass_kg: Vec<f64>,
-    height_m: Vec<f64>,
-    liquid_mass_kg: Vec<f64>,
+    height_from_surface_m: Vec<f64>,
     fixed_mass_kg: Vec<f64>,
-    fixed_height_m: Vec<f64>,
+    fixed_height_memo_from_surface_m: Vec<f64>,
     fixed_inertia_kg_m2: Vec<f64>,
 }
 
@@ -28,10 +28,9 @@ impl BatchOut {
         Self {
             omega_rad_s: per_mode.clone(),
             mass_kg: per_mode.clone(),
-            height_m: per_mode,
-            liquid_mass_kg: per_state.clone(),
+            height_from_surface_m: per_mode,
             fixed_mass_kg: per_state.clone(),
-            fixed_height_m: per_state.clone(),
+            fixed_height_memo_from_surface_m: per_state.clone(),
             fixed_inertia_kg_m2: per_state,
         }
     }
@@ -39,13 +38,14 @@ impl BatchOut {
 
 /// The library's batch entry point for the flat cylinder: every state of the four slices into `out`, or the index
 /// of the first state the library refuses with its error. Today a loop over `CylinderModes::model_into` (no
-/// allocation per state); the library's slice-in/slice-out batch function replaces this body.
+/// allocation per state); the library's structure-of-arrays batch (`CylinderModes::model_batch`, same inputs and
+/// the same output layout) replaces this body with one call.
 fn cylinder_batch_into(
     modes: &CylinderModes,
     [radius, depth, accel, density]: [&[f64]; 4],
     out: &mut BatchOut,
 ) -> Result<(), (usize, InputError)> {
-    let n = modes.len();
+    let states = radius.len();
     let mut model = modes
         .model(CylinderState {
             radius_m: 1.0,
@@ -54,7 +54,7 @@ fn cylinder_batch_into(
             density_kg_m3: 1.0,
         })
         .map_err(|e| (0, e))?;
-    for i in 0..radius.len() {
+    for i in 0..states {
         let state = CylinderState {
             radius_m: radius[i],
             depth_m: depth[i],
@@ -62,27 +62,26 @@ fn cylinder_batch_into(
             density_kg_m3: density[i],
         };
         modes.model_into(state, &mut model).map_err(|e| (i, e))?;
-        store(&model, i, n, out);
+        store(&model, i, states, out);
     }
     Ok(())
 }
 
-fn store(model: &MechanicalModel, i: usize, n: usize, out: &mut BatchOut) {
+fn store(model: &MechanicalModel, i: usize, states: usize, out: &mut BatchOut) {
     for (k, mode) in model.modes.iter().enumerate() {
-        out.omega_rad_s[i * n + k] = mode.omega_rad_s;
-        out.mass_kg[i * n + k] = mode.mass_kg;
-        out.height_m[i * n + k] = mode.height_from_surface_m;
+        out.omega_rad_s[k * states + i] = mode.omega_rad_s;
+        out.mass_kg[k * states + i] = mode.mass_kg;
+        out.height_from_surface_m[k * states + i] = mode.height_from_surface_m;
     }
-    out.liquid_mass_kg[i] = model.liquid_mass_kg;
     out.fixed_mass_kg[i] = model.fixed_mass_kg;
-    out.fixed_height_m[i] = model.fixed_height_memo_from_surface_m;
+    out.fixed_height_memo_from_surface_m[i] = model.fixed_height_memo_from_surface_m;
     out.fixed_inertia_kg_m2[i] = model.fixed_inertia_kg_m2;
 }
 
 /// The flat cylinder's N-mode model for every state of four equal-length float64 arrays (TM 33-306 Eqs. 22-26):
 /// a dict of arrays, per mode of shape (states, N) (`omega_rad_s`, `mass_kg`, `height_m` from the free surface,
-/// positive up) and per state of shape (states,) (`liquid_mass_kg`, `fixed_mass_kg`, `fixed_height_m` memo
-/// Eq. 26, `fixed_inertia_kg_m2`).
+/// positive up; views of (N, states) C-order arrays, each mode contiguous) and per state of shape (states,)
+/// (`fixed_mass_kg`, `fixed_height_m` memo Eq. 26, `fixed_inertia_kg_m2`).
 #[pyfunction]
 #[pyo3(signature = (tank_radius_m, depth_m, accel_m_s2, density_kg_m3, n_modes=3))]
 pub fn cylinder_batch<'py>(
@@ -117,17 +116,17 @@ pub fn cylinder_batch<'py>(
     for (name, values) in [
         ("omega_rad_s", out.omega_rad_s),
         ("mass_kg", out.mass_kg),
-        ("height_m", out.height_m),
+        ("height_m", out.height_from_surface_m),
     ] {
-        let array = Array2::from_shape_vec((states, n_modes), values)
+        let array = Array2::from_shape_vec((n_modes, states), values)
             .map_err(value_error)?
+            .reversed_axes()
             .into_pyarray(py);
         dict.set_item(name, array)?;
     }
     for (name, values) in [
-        ("liquid_mass_kg", out.liquid_mass_kg),
         ("fixed_mass_kg", out.fixed_mass_kg),
-        ("fixed_height_m", out.fixed_height_m),
+        ("fixed_height_m", out.fixed_height_memo_from_surface_m),
         ("fixed_inertia_kg_m2", out.fixed_inertia_kg_m2),
     ] {
         dict.set_item(name, values.into_pyarray(py))?;

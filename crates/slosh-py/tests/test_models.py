@@ -43,7 +43,6 @@ def test_batch_equals_one_state_at_a_time():
         assert batch["fixed_mass_kg"][i] == model.fixed_mass_kg
         assert batch["fixed_height_m"][i] == model.fixed_height_memo_from_surface_m
         assert batch["fixed_inertia_kg_m2"][i] == model.fixed_inertia_kg_m2
-        assert batch["liquid_mass_kg"][i] == model.liquid_mass_kg
 
 
 def test_batch_broadcasts_and_names_the_bad_state():

@@ -82,7 +82,8 @@ def cylinder_batch(
 
     The four inputs broadcast against each other (NumPy rules) to one length; per-mode outputs have shape
     (states, n_modes): `omega_rad_s`, `mass_kg`, `height_m` (from the free surface, positive up); per state:
-    `liquid_mass_kg`, `fixed_mass_kg`, `fixed_height_m` (memo Eq. 26), `fixed_inertia_kg_m2`.
+    `fixed_mass_kg`, `fixed_height_m` (memo Eq. 26), `fixed_inertia_kg_m2`. The per-mode arrays are views of
+    (n_modes, states) C-order arrays (the library's batch layout: each mode contiguous).
     """
     arrays = np.broadcast_arrays(
         *(np.asarray(x, dtype=np.float64) for x in (tank_radius_m, depth_m, accel_m_s2, density_kg_m3))
