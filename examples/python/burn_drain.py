@@ -46,8 +46,8 @@ def pitch_inertia_estimate(record):
     return inertia
 
 
-def run(chunks, thrust_n, offset_m, dt_s, drained):
-    """One Basilisk run over `chunks` [(t0, t1, record)]; returns t, pitch (rad), pitch rate (rad/s)."""
+def run(burn, thrust_n, offset_m, dt_s, drained):
+    """One Basilisk run through the records `burn`; returns t, pitch (rad), pitch rate (rad/s)."""
     from Basilisk.architecture import messaging
     from Basilisk.fswAlgorithms import attTrackingError, inertial3D, mrpFeedback
     from Basilisk.simulation import extForceTorque, simpleNav, spacecraft
@@ -57,7 +57,7 @@ def run(chunks, thrust_n, offset_m, dt_s, drained):
     sim.CreateNewProcess("process").addTask(sim.CreateNewTask("task", macros.sec2nano(dt_s)))
     sc = spacecraft.Spacecraft()
     sc.ModelTag = "voyager"
-    first = chunks[0][2]
+    first = burn[0]
     vehicle = SloshVehicle(sim, "task", sc, first, scheme="spring")
     for _, particles in vehicle.tanks:
         particles[0].rhoInit = 0.01  # mode 1 of every tank 1 cm off at ignition
@@ -94,10 +94,10 @@ def run(chunks, thrust_n, offset_m, dt_s, drained):
     sim.AddModelToTask("task", log)
 
     sim.InitializeSimulation()
-    for t0, t1, record in chunks:
-        if drained and t0 > 0:
-            vehicle.update(record)
-        sim.ConfigureStopTime(macros.sec2nano(t1))
+    if drained:
+        vehicle.follow(burn)
+    else:
+        sim.ConfigureStopTime(macros.sec2nano(burn[-1]["t_s"] - burn[0]["t_s"]))
         sim.ExecuteSimulation()
     t = log.times() * 1e-9
     sigma = np.array(log.sigma_BN)
@@ -137,11 +137,10 @@ def main():
     summary = next(m for m in flight.summary()["maneuvers"] if m["name"] == MANEUVER)
     end_s = burn[-1]["t_s"] if args.duration is None else min(args.duration, burn[-1]["t_s"])
     burn = [r for r in burn if r["t_s"] <= end_s]
-    chunks = [(a["t_s"], b["t_s"], a) for a, b in zip(burn, burn[1:])]
 
     results = {}
     for name, drained in (("drained", True), ("fixed", False)):
-        t, pitch, rate, _ = run(chunks, summary["thrust_n"], args.offset, args.dt, drained)
+        t, pitch, rate, _ = run(burn, summary["thrust_n"], args.offset, args.dt, drained)
         results[name] = (t, pitch, rate)
 
     # slosh's omega_1 and slosh mass of oxidizer-1 over the burn, as the drained run was given them

@@ -167,3 +167,19 @@ class SloshVehicle:
             for particle, p in zip(particles, parameters):
                 self._set(particle, p)
                 self._state(particle.nameOfMassState).setState([[float(p["mass_init_kg"])]])
+
+    def follow(self, burn: list[dict], stop_s: float | None = None) -> None:
+        """Runs the simulation through a maneuver's records (`records(export, name)`), one chunk per output time:
+        before each chunk the effectors are set to the record at its start, then the simulation runs to the next
+        record's time (simulation time 0 at the first record; after `InitializeSimulation`). Stops at `stop_s`
+        (from the first record) if given."""
+        from Basilisk.utilities import macros
+
+        t0 = burn[0]["t_s"]
+        for now, later in zip(burn, burn[1:]):
+            if stop_s is not None and now["t_s"] - t0 >= stop_s:
+                break
+            self.update(now)
+            end = later["t_s"] - t0 if stop_s is None else min(later["t_s"] - t0, stop_s)
+            self.sim.ConfigureStopTime(macros.sec2nano(end))
+            self.sim.ExecuteSimulation()
