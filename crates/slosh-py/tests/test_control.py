@@ -15,7 +15,7 @@ control = pytest.importorskip("control")
 @pytest.fixture(scope="module")
 def stability_json(cli, tmp_path_factory):
     out = tmp_path_factory.mktemp("stability")
-    code, _, err = cli("stability", "--preset", "voyager-1973", "--step", "10s", "--out", str(out))
+    code, _, err = cli("stability", "--preset", "voyager-1973", "--modes", "1", "--step", "10s", "--out", str(out))
     assert code == 0, err
     with open(out / "stability.json") as f:
         return json.load(f)
