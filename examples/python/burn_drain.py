@@ -13,7 +13,8 @@ torque T * offset about y_B, the first mode's particles 1 cm off at ignition (sl
 each mode's own damping from the mission file (none: undamped slosh), and
 an MRP PD attitude controller (Basilisk's mrpFeedback, about 0.5 rad/s bandwidth) holding the inertial attitude.
 Writes burn-drain.png (pitch angle and rate of both runs, and omega_1 and the slosh mass they were given) and
-burn-drain.json (the measured pitch-rate oscillation frequency per window against slosh's omega_1).
+burn-drain.json (the measured pitch-rate oscillation frequency per window against slosh's omega_1 and
+omega_2).
 
 Usage: burn_drain.py [--out DIR] [--duration S] [--dt S] [--offset M]
 """
@@ -148,6 +149,8 @@ def main():
     times = np.array([r["t_s"] for r in burn])
     spring = [next(x for x in r["tanks"] if x["tank"] == tank)["spring_mass_dampers"][0] for r in burn]
     omega_1 = np.array([s["omega_rad_s"] for s in spring])
+    omega_2 = np.array([next(x for x in r["tanks"] if x["tank"] == tank)["spring_mass_dampers"][1]["omega_rad_s"]
+                        for r in burn])
     mass_1 = np.array([s["mass_init_kg"] for s in spring])
 
     window = min(20.0, end_s / 3)
@@ -155,7 +158,8 @@ def main():
     table = []
     for w0, w1 in windows:
         row = {"from_t_s": w0, "to_t_s": w1,
-               "slosh_omega_1_rad_s": float(np.interp(0.5 * (w0 + w1), times, omega_1))}
+               "slosh_omega_1_rad_s": float(np.interp(0.5 * (w0 + w1), times, omega_1)),
+               "slosh_omega_2_rad_s": float(np.interp(0.5 * (w0 + w1), times, omega_2))}
         for name, (t, _, rate) in results.items():
             floor = 1e-3 * np.abs(rate).max()
             row[f"{name}_pitch_rate_omega_rad_s"] = oscillation_omega(t, rate, w0, w1, floor)
@@ -209,10 +213,11 @@ def main():
         f.write("\n")
     print(f"{MANEUVER}: {end_s:.1f} s at dt {args.dt} s; {tank} omega_1 {omega_1[0]:.4f} -> {omega_1[-1]:.4f} rad/s, "
           f"m_1 {mass_1[0]:.1f} -> {mass_1[-1]:.1f} kg")
-    print("  window (s)      slosh omega_1   pitch-rate oscillation, drained   fixed   (rad/s)")
+    print("  window (s)      slosh omega_1  omega_2   pitch-rate oscillation, drained   fixed   (rad/s)")
     for row in table:
         d, fx = row["drained_pitch_rate_omega_rad_s"], row["fixed_pitch_rate_omega_rad_s"]
         print(f"  {row['from_t_s']:6.1f}-{row['to_t_s']:6.1f}   {row['slosh_omega_1_rad_s']:.4f}"
+              f"         {row['slosh_omega_2_rad_s']:.4f}"
               f"          {d if d is None else f'{d:.4f}'}                   {fx if fx is None else f'{fx:.4f}'}")
     for name, r in t_end.items():
         print(f"  {name:8s} max |pitch| {r['max_abs_pitch_deg']:.4f} deg, max |rate| {r['max_abs_rate_deg_s']:.4f} deg/s")
