@@ -26,7 +26,7 @@ fn state(h: f64) -> TankState {
 
 fn benches(c: &mut Criterion) {
     let solver = AxisymmetricSolver::new(3)
-        .and_then(|s| s.with_resolution(Resolution::fast()))
+        .and_then(|s| s.with_resolution(Resolution::fast(3)))
         .expect("valid solver");
     let sphere = AxisymmetricTank::sphere(1.0).expect("valid sphere");
     let check = solver.model(&sphere, state(1.0)).expect("half-full sphere");

@@ -78,7 +78,7 @@ pub fn tables(mission: &Mission, n_modes: usize) -> Result<Vec<Option<TrueShape>
         mission.tanks.iter().map(|t| t.shape.true_tank()).collect();
     let mut out: Vec<Option<TrueShape>> = vec![None; mission.tanks.len()];
     let solver = AxisymmetricSolver::new(n_modes)
-        .and_then(|s| s.with_resolution(Resolution::fast()))
+        .and_then(|s| s.with_resolution(Resolution::fast(n_modes)))
         .map_err(|e| MissionError::Option {
             option: "n_modes",
             problem: e.problem.to_string(),

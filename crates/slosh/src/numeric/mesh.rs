@@ -94,13 +94,32 @@ impl WallPath {
 /// How finely to mesh.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshSpec {
-    /// Elements across the free-surface radius, before grading.
+    /// Elements per free-surface radius in the bulk of the liquid, before grading.
     pub elements_per_radius: usize,
+    /// Elements per free-surface radius along the free surface and in the layer below it, where the modes live: mode
+    /// n has about n half-waves across the radius and decays with depth on the same scale (the cylinder's
+    /// e^{−ξ_n d/a}). Below the surface the element height grows by [`SURFACE_GROWTH`] per element until it reaches
+    /// the bulk size. At most `elements_per_radius` means a uniform mesh.
+    pub surface_elements_per_radius: usize,
     /// Geometric layers toward the contact line.
     pub corner_layers: usize,
     /// Ratio of successive layer sizes toward the contact line.
     pub grading: f64,
 }
+
+/// The thinnest liquid layer meshed, as depth (free surface above the lowest wetted point) over the free-surface
+/// radius. A layer much thinner than it is wide can only be meshed with flat elements (refining across it to square
+/// ones would take (radius/depth)² elements), and the rounding error of the condensation grows as the square of
+/// their aspect ratio: on the flat cylinder about 1e-13 (a/h)² relative, 1e-7 at this limit, 1e-5 at a tenth of it,
+/// 1 at 1e-6 (where the numbers turned NaN and the masses negative). Such a layer, a film of 1 mm in a 2 m tank, is
+/// also where the inviscid model stops holding: its viscous boundary layer, sqrt(ν/ω), is as thick as the layer
+/// (water at 1 rad/s: 1 mm).
+pub const MIN_DEPTH_PER_RADIUS: f64 = 1e-3;
+
+/// Ratio of successive element heights downward from the free surface: the modes decay exponentially with depth, so
+/// a geometric mesh holds their resolution at every depth with a number of layers that grows only as the logarithm
+/// of the refinement.
+pub const SURFACE_GROWTH: f64 = 1.5;
 
 /// The structured mesh: breakpoints of each side and the Gordon–Hall map.
 #[derive(Debug, Clone)]
@@ -131,6 +150,14 @@ impl Mesh {
                 "leaves no free surface to mesh",
             ));
         }
+        if h < MIN_DEPTH_PER_RADIUS * contact_radius {
+            return Err(InputError::new(
+                "fill_height_m",
+                h,
+                "is under 1/1000 of the free-surface radius: a liquid layer this thin is outside what the \
+                 solver resolves",
+            ));
+        }
         let lambda = wall.length;
         let junctions = wall.junctions();
         let sharpest = junctions
@@ -140,6 +167,20 @@ impl Mesh {
         let split = match sharpest {
             Some(&(sigma, _)) => sigma,
             None => (lambda - h).clamp(0.3 * lambda, 0.7 * lambda),
+        };
+        // A wall that meets the free surface at a right angle leaves the sloshing modes smooth there (they continue
+        // by reflection, as the cylinder's J₁(kr) cosh(kz) does), so the full corner layers are spent only on other
+        // angles. One layer stays for the pitch potential, whose Neumann data jump at that corner (∂Ψ/∂z = −r on
+        // the lid, ∂Ψ/∂r = z' on the wall: Ψ_rz = −1 against +1), a weak singularity that otherwise leaves I₀ of a
+        // shallow layer above its p/p + 2 estimate (2e-7 at h/a = 0.01; 7e-9 with the layer).
+        let (_, tangent) = wall.at(wall.pieces.len() - 1, lambda);
+        let spec = if tangent[0].abs() <= 1e-9 * tangent[1].abs() {
+            MeshSpec {
+                corner_layers: spec.corner_layers.min(1),
+                ..spec
+            }
+        } else {
+            spec
         };
         let n = spec.elements_per_radius.max(1) as f64;
         let size = contact_radius.max(0.25 * h.max(tank.max_radius_m())) / n;
@@ -153,13 +194,21 @@ impl Mesh {
             .map(|j| j.0 - split)
             .filter(|&s| s > 0.0 && s < lambda - split)
             .collect();
+        // Near the free surface, elements of the surface's own size (the modes' scale); the same on the bottom,
+        // which shares the top's breakpoints.
+        let surface = contact_radius / spec.surface_elements_per_radius.max(spec.elements_per_radius).max(1) as f64;
         let (bottom, top) = paired_breaks(
             (split, &bottom_fixed, size),
-            (contact_radius, &[], contact_radius / n),
+            (contact_radius, &[], surface),
+            None,
             spec,
         );
-        let (left, right) =
-            paired_breaks((h, &[], size), (lambda - split, &right_fixed, size), spec);
+        let (left, right) = paired_breaks(
+            (h, &[], size),
+            (lambda - split, &right_fixed, size),
+            Some(surface),
+            spec,
+        );
         let ns = bottom.len() - 1;
         let nt = left.len() - 1;
         if ns * nt > 4096 {
@@ -238,10 +287,12 @@ impl Mesh {
 /// Breakpoints of two opposite sides, of lengths `a.0` and `b.0` with required interior points `a.1`, `b.1` and
 /// element sizes `a.2`, `b.2`: both sides get the same fractions (so that the transfinite map does not shear), the
 /// union of both sides' required points, every interval cut to at most its side's size, and geometric layers toward
-/// the far end.
+/// the far end. With `fine`, the element size falls toward the far end (the free surface) to `fine`, growing by
+/// [`SURFACE_GROWTH`] per element away from it.
 fn paired_breaks(
     a: (f64, &[f64], f64),
     b: (f64, &[f64], f64),
+    fine: Option<f64>,
     spec: MeshSpec,
 ) -> (Vec<f64>, Vec<f64>) {
     let mut fixed: Vec<f64> =
@@ -254,12 +305,21 @@ fn paired_breaks(
     fixed.sort_by(f64::total_cmp);
     fixed.dedup_by(|x, y| (*x - *y).abs() < 1e-9);
     let per_fraction = (a.0 / a.2).max(b.0 / b.2);
+    let coarse = 1.0 / per_fraction;
+    let grade = Grading {
+        coarse,
+        fine: fine.map_or(coarse, |f| (f / a.0).min(f / b.0).min(coarse)),
+    };
     let mut fractions = vec![0.0];
     for w in fixed.windows(2) {
-        let pieces = ((w[1] - w[0]) * per_fraction).ceil().clamp(1.0, 64.0) as usize;
-        for k in 1..=pieces {
-            fractions.push(w[0] + (w[1] - w[0]) * k as f64 / pieces as f64);
+        // Distance from the far end, where the elements are finest; equal steps of the element count Φ between.
+        let (phi0, phi1) = (grade.count(1.0 - w[0]), grade.count(1.0 - w[1]));
+        let pieces = (phi0 - phi1).ceil().clamp(1.0, 64.0) as usize;
+        for k in 1..pieces {
+            let phi = phi0 + (phi1 - phi0) * k as f64 / pieces as f64;
+            fractions.push(1.0 - grade.distance(phi));
         }
+        fractions.push(w[1]);
     }
     let n = fractions.len();
     let width = 1.0 - fractions[n - 2];
@@ -272,4 +332,42 @@ fn paired_breaks(
         fractions.iter().map(|f| f * a.0).collect(),
         fractions.iter().map(|f| f * b.0).collect(),
     )
+}
+
+/// Element sizes as fractions of a side, by distance s from its far end: size(s) = min(coarse, fine + (q − 1) s),
+/// q = [`SURFACE_GROWTH`] (a geometric progression of ratio q from `fine`, capped at `coarse`).
+struct Grading {
+    coarse: f64,
+    fine: f64,
+}
+
+impl Grading {
+    /// Where the size reaches `coarse`.
+    fn knee(&self) -> f64 {
+        (self.coarse - self.fine) / (SURFACE_GROWTH - 1.0)
+    }
+
+    /// Φ(s) = ∫₀ˢ dσ / size(σ), the number of elements between the far end and s.
+    fn count(&self, s: f64) -> f64 {
+        let q1 = SURFACE_GROWTH - 1.0;
+        let knee = self.knee();
+        let graded = |s: f64| (q1 * s / self.fine).ln_1p() / q1;
+        if s <= knee {
+            graded(s)
+        } else {
+            graded(knee) + (s - knee) / self.coarse
+        }
+    }
+
+    /// The inverse of [`Grading::count`].
+    fn distance(&self, phi: f64) -> f64 {
+        let q1 = SURFACE_GROWTH - 1.0;
+        let knee = self.knee();
+        let at_knee = self.count(knee);
+        if phi <= at_knee {
+            self.fine * (q1 * phi).exp_m1() / q1
+        } else {
+            knee + (phi - at_knee) * self.coarse
+        }
+    }
 }

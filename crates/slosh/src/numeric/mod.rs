@@ -39,6 +39,6 @@ pub mod table;
 pub use geometry::{AxisymmetricTank, End, Segment};
 pub use mesh::MeshSpec;
 pub use solver::{
-    AxisymmetricSolver, ModeErrors, ModelErrors, NumericModel, Resolution, TankState,
+    AxisymmetricSolver, MAX_MODES, ModeErrors, ModelErrors, NumericModel, Resolution, TankState,
 };
 pub use table::{FillTable, TableError};

@@ -123,35 +123,48 @@ pub struct Resolution {
     pub mesh: MeshSpec,
 }
 
-impl Default for Resolution {
-    /// Degree 6 (and 8 for the estimate), two elements per free-surface radius, three corner layers: about 1e-9
-    /// relative on the cylinder's three modes, 5–15 ms per model.
-    fn default() -> Self {
+/// The most lateral modes the solver gives (module docs, "Resolution").
+pub const MAX_MODES: usize = 50;
+
+/// Elements per free-surface radius near the surface for N modes at degree 6: mode n has about n half-waves across
+/// the radius (ξ_n ≈ π(n + 1/4)), and about SURFACE_POINTS_PER_HALF_WAVE nodes per half-wave (degree × elements /
+/// n) hold the p/p + 2 pair in its asymptotic, exponentially converging regime (module docs).
+fn surface_elements(n_modes: usize, degree: usize, points_per_half_wave: f64) -> usize {
+    ((points_per_half_wave * n_modes as f64 / degree as f64).ceil() as usize).max(2)
+}
+
+impl Resolution {
+    /// The default accuracy for N modes (module docs, "Resolution").
+    pub fn for_modes(n_modes: usize) -> Self {
         Self {
             degree: 6,
             mesh: MeshSpec {
                 elements_per_radius: 2,
+                surface_elements_per_radius: surface_elements(n_modes, 6, SURFACE_POINTS_PER_HALF_WAVE),
                 corner_layers: 3,
                 grading: 0.2,
             },
         }
     }
-}
 
-impl Resolution {
-    /// One element per radius, no corner layers, degree 6/8: ω₁ of the half-full sphere to about 1e-7 in about
-    /// 0.5 ms, for tables and benchmarks (modes 2 and 3 to about 1e-4; the error estimate says so).
-    pub fn fast() -> Self {
+    /// One element per radius in the bulk, no corner layers, degree 6/8, the surface refined for N modes as in
+    /// [`Resolution::for_modes`]: ω₁ of the half-full sphere to about 1e-7 in about 0.5 ms for 3 modes, for tables
+    /// and benchmarks (modes 2 and 3 to about 1e-4; the error estimate says so).
+    pub fn fast(n_modes: usize) -> Self {
         Self {
             degree: 6,
             mesh: MeshSpec {
                 elements_per_radius: 1,
+                surface_elements_per_radius: surface_elements(n_modes, 6, SURFACE_POINTS_PER_HALF_WAVE),
                 corner_layers: 0,
                 grading: 0.2,
             },
         }
     }
 }
+
+/// Nodes per half-wave of the highest mode along the free surface (see [`Resolution::for_modes`]).
+pub const SURFACE_POINTS_PER_HALF_WAVE: f64 = 6.0;
 
 /// The state of one axisymmetric tank at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -191,6 +204,100 @@ pub struct NumericModel {
     pub elements: usize,
 }
 
+/// The relative rounding level allowed for in every estimate: the condensation and the eigensolver lose about
+/// 1e-11 (ω) to 1e-9 (masses, heights) relative on meshes of a few hundred elements (the analytic cylinder,
+/// tests/suite/numeric.rs), where the p/p + 2 difference itself is at the rounding level and would understate it.
+/// For a shallow layer it grows as the square of the elements' aspect ratio, radius over depth
+/// ([`super::mesh::MIN_DEPTH_PER_RADIUS`]), which [`rounding`] allows for.
+pub const ROUNDING: f64 = 1e-8;
+
+/// [`ROUNDING`] for a free surface of radius r_Γ over a depth h: × (1 + 1e-4 (r_Γ/h)²), so 1e-6 at the thinnest
+/// layer meshed (measured on the flat cylinder: 2e-7 there).
+fn rounding(contact_radius_m: f64, fill_height_m: f64) -> f64 {
+    ROUNDING * (1.0 + 1e-4 * (contact_radius_m / fill_height_m).powi(2))
+}
+
+/// The error estimate of `fine` (degree p + 2): its difference from `coarse` (degree p), plus [`ROUNDING`] of each
+/// quantity, of the liquid's mass for the fixed mass (a difference of masses), and of the terms whose difference
+/// gives the fixed height and inertia.
+fn estimate(fine: &MechanicalModel, coarse: &MechanicalModel, contact_radius_m: f64) -> ModelErrors {
+    let eps = rounding(contact_radius_m, fine.fill_height_m);
+    let diff = |a: f64, b: f64, scale: f64| (a - b).abs() + eps * scale.abs();
+    let m = fine.liquid_mass_kg;
+    let tail: f64 = fine
+        .modes
+        .iter()
+        .map(|s| s.mass_kg * (s.height_from_surface_m.abs() + fine.accel_m_s2 / s.omega_rad_s.powi(2)))
+        .sum();
+    let d0 = fine.fixed_height_memo_from_surface_m;
+    let moment_scale = (fine.fixed_mass_kg * d0).abs() + tail;
+    let inertia_scale = m * (contact_radius_m.powi(2) + fine.fill_height_m.powi(2));
+    ModelErrors {
+        modes: fine
+            .modes
+            .iter()
+            .zip(&coarse.modes)
+            .map(|(f, c)| ModeErrors {
+                omega_rad_s: diff(f.omega_rad_s, c.omega_rad_s, f.omega_rad_s),
+                mass_kg: diff(f.mass_kg, c.mass_kg, f.mass_kg),
+                height_from_surface_m: diff(
+                    f.height_from_surface_m,
+                    c.height_from_surface_m,
+                    f.height_from_surface_m,
+                ),
+                wall_wave_per_displacement: diff(
+                    f.wall_wave_per_displacement,
+                    c.wall_wave_per_displacement,
+                    f.wall_wave_per_displacement,
+                ),
+            })
+            .collect(),
+        fixed_mass_kg: diff(fine.fixed_mass_kg, coarse.fixed_mass_kg, m),
+        fixed_height_memo_from_surface_m: diff(
+            d0,
+            coarse.fixed_height_memo_from_surface_m,
+            moment_scale / fine.fixed_mass_kg,
+        ),
+        fixed_inertia_kg_m2: diff(
+            fine.fixed_inertia_kg_m2,
+            coarse.fixed_inertia_kg_m2,
+            inertia_scale,
+        ),
+    }
+}
+
+/// Refuses a model with a number that is not finite or a mass below zero beyond its estimate: every producer's
+/// promise (masses ≥ 0 adding up to the liquid's). The depth limit of the mesh keeps this from happening on every
+/// shape tested; this is the last guard, so that nothing unresolved is ever printed.
+fn resolved(model: &MechanicalModel, error: &ModelErrors) -> Result<(), InputError> {
+    let unresolved = InputError::new(
+        "fill_height_m",
+        model.fill_height_m,
+        "gives a model the solver cannot resolve (a frequency or mass that is not finite or is negative)",
+    );
+    let modes_ok = model.modes.iter().zip(&error.modes).all(|(m, e)| {
+        [m.omega_rad_s, m.mass_kg, m.height_from_surface_m, m.wall_wave_per_displacement]
+            .iter()
+            .chain([e.omega_rad_s, e.mass_kg, e.height_from_surface_m, e.wall_wave_per_displacement].iter())
+            .all(|v| v.is_finite())
+            && m.omega_rad_s > 0.0
+            && m.mass_kg >= 0.0
+    });
+    let fixed = [
+        model.fixed_mass_kg,
+        model.fixed_height_memo_from_surface_m,
+        model.fixed_inertia_kg_m2,
+        error.fixed_mass_kg,
+        error.fixed_height_memo_from_surface_m,
+        error.fixed_inertia_kg_m2,
+    ];
+    if modes_ok && fixed.iter().all(|v| v.is_finite()) && model.fixed_mass_kg >= 0.0 {
+        Ok(())
+    } else {
+        Err(unresolved)
+    }
+}
+
 /// The numerical producer for any [`AxisymmetricTank`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxisymmetricSolver {
@@ -199,9 +306,9 @@ pub struct AxisymmetricSolver {
 }
 
 impl AxisymmetricSolver {
-    /// N lateral modes (1..=50).
+    /// N lateral modes (1..=[`MAX_MODES`]), at the default resolution for N ([`Resolution::for_modes`]).
     pub fn new(n_modes: usize) -> Result<Self, InputError> {
-        if !(1..=50).contains(&n_modes) {
+        if !(1..=MAX_MODES).contains(&n_modes) {
             return Err(InputError::new(
                 "n_modes",
                 n_modes as f64,
@@ -210,7 +317,7 @@ impl AxisymmetricSolver {
         }
         Ok(Self {
             n_modes,
-            resolution: Resolution::default(),
+            resolution: Resolution::for_modes(n_modes),
         })
     }
 
@@ -228,6 +335,14 @@ impl AxisymmetricSolver {
                 "elements_per_radius",
                 resolution.mesh.elements_per_radius as f64,
                 "must be in 1..=32",
+            ));
+        }
+        let surface = resolution.mesh.surface_elements_per_radius;
+        if surface > 128 {
+            return Err(InputError::new(
+                "surface_elements_per_radius",
+                surface as f64,
+                "must be at most 128",
             ));
         }
         if resolution.mesh.corner_layers > 16 {
@@ -275,27 +390,8 @@ impl AxisymmetricSolver {
         let p = self.resolution.degree;
         let coarse = self.model_on(tank, &mesh, state, p)?;
         let fine = self.model_on(tank, &mesh, state, p + 2)?;
-        let error = ModelErrors {
-            modes: fine
-                .modes
-                .iter()
-                .zip(&coarse.modes)
-                .map(|(f, c)| ModeErrors {
-                    omega_rad_s: (f.omega_rad_s - c.omega_rad_s).abs(),
-                    mass_kg: (f.mass_kg - c.mass_kg).abs(),
-                    height_from_surface_m: (f.height_from_surface_m - c.height_from_surface_m)
-                        .abs(),
-                    wall_wave_per_displacement: (f.wall_wave_per_displacement
-                        - c.wall_wave_per_displacement)
-                        .abs(),
-                })
-                .collect(),
-            fixed_mass_kg: (fine.fixed_mass_kg - coarse.fixed_mass_kg).abs(),
-            fixed_height_memo_from_surface_m: (fine.fixed_height_memo_from_surface_m
-                - coarse.fixed_height_memo_from_surface_m)
-                .abs(),
-            fixed_inertia_kg_m2: (fine.fixed_inertia_kg_m2 - coarse.fixed_inertia_kg_m2).abs(),
-        };
+        let error = estimate(&fine, &coarse, mesh.contact_radius);
+        resolved(&fine, &error)?;
         Ok(NumericModel {
             model: fine,
             error,

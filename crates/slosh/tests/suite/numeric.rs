@@ -329,7 +329,7 @@ fn half_full_sphere_first_three_lateral_modes() {
     }
     let lambda1 = result.model.modes[0].omega_rad_s.powi(2) * r / s.accel_m_s2;
     assert!(lambda1 < 1.5642 && (1.565 - lambda1) / 1.565 < 4e-3);
-    assert!(result.error.modes[0].omega_rad_s < 1e-8 * result.model.modes[0].omega_rad_s);
+    assert!(result.error.modes[0].omega_rad_s < 2e-8 * result.model.modes[0].omega_rad_s);
 }
 
 /// Galerkin eigenvalues are upper bounds that fall as the degree rises; on a smooth problem (the half-full sphere,
@@ -342,6 +342,7 @@ fn observed_convergence_orders() {
     let solver = AxisymmetricSolver::new(1).unwrap();
     let spec = MeshSpec {
         elements_per_radius: 1,
+        surface_elements_per_radius: 0,
         corner_layers: 2,
         grading: 0.2,
     };
@@ -361,12 +362,14 @@ fn observed_convergence_orders() {
     }
     let fine = MeshSpec {
         elements_per_radius: 4,
+        surface_elements_per_radius: 0,
         corner_layers: 8,
         grading: 0.15,
     };
     let reference = lambda(0.5, fine, 10);
     let uniform = |n| MeshSpec {
         elements_per_radius: n,
+        surface_elements_per_radius: 0,
         corner_layers: 0,
         grading: 0.2,
     };
@@ -438,7 +441,7 @@ fn sphere_fills_sum_rules_and_fill_by_volume_and_mass() {
     };
     let a = AxisymmetricSolver::new(2)
         .unwrap()
-        .with_resolution(Resolution::fast())
+        .with_resolution(Resolution::fast(2))
         .unwrap();
     let x = a.model(&sphere, by_volume).unwrap().model;
     let y = a.model(&sphere, by_mass).unwrap().model;
@@ -453,7 +456,7 @@ fn capsule_fill_table_interpolation_error_is_bounded() {
     let capsule = AxisymmetricTank::capsule(0.6477, 1.0).unwrap();
     let solver = AxisymmetricSolver::new(2)
         .unwrap()
-        .with_resolution(Resolution::fast())
+        .with_resolution(Resolution::fast(2))
         .unwrap();
     let height = capsule.height_m();
     let table = FillTable::build(&solver, &capsule, 0.05 * height, 0.95 * height, 41).unwrap();
@@ -529,6 +532,7 @@ fn wall_wave_coefficients_reproduce_the_static_tilt() {
         degree: 8,
         mesh: MeshSpec {
             elements_per_radius: 4,
+            surface_elements_per_radius: 0,
             corner_layers: 4,
             grading: 0.2,
         },
@@ -590,5 +594,172 @@ fn right_angle_cone_has_the_exact_first_mode() {
         }
         assert!(rel(model.fixed_mass_kg, 0.25 * m, 1e-300) < 1e-7);
         assert!(rel(model.fixed_height_memo_from_surface_m, 0.2 * h, 1e-300) < 1e-6);
+    }
+}
+
+/// What the numerical solver claims at its default resolution for N modes (module docs of `numeric::solver`):
+/// every mode's ω, mass, height and wall wave within this relative error, the fixed mass within this fraction of the
+/// liquid's mass, the fixed height and inertia within this relative error.
+const CLAIMED: f64 = 1e-6;
+
+/// Every output of the default N-mode model of the flat cylinder against the closed form (memo Eqs. 22–26, the
+/// wall wave and I₀ of analytic/pitch.rs) at depths h/a = 0.01 to 3: within [`CLAIMED`], and within the model's own
+/// error estimate. Each N has its own mesh (the resolution follows N), so every mode 1..=N of each N is checked.
+fn check_cylinder_modes(n_set: &[usize]) {
+    let a = 0.7;
+    let tank = AxisymmetricTank::cylinder(a, 3.0 * a + 1.0, End::Flat, End::Flat).unwrap();
+    for &n in n_set {
+        let solver = AxisymmetricSolver::new(n).unwrap();
+        let modes = CylinderModes::new(n).unwrap();
+        for h_over_a in [0.01, 0.1, 0.5, 1.0, 3.0] {
+            let h = h_over_a * a;
+            let s = state(h);
+            let numeric = solver.model(&tank, s).unwrap();
+            let exact = modes
+                .model(CylinderState {
+                    radius_m: a,
+                    depth_m: h,
+                    accel_m_s2: s.accel_m_s2,
+                    density_kg_m3: s.density_kg_m3,
+                })
+                .unwrap();
+            let (x, e, err) = (&numeric.model, &exact, &numeric.error);
+            let at = |what: &str| format!("N {n} h/a {h_over_a} {what}");
+            let check = |what: String, got: f64, want: f64, estimate: f64, scale: f64| {
+                let error = (got - want).abs();
+                assert!(
+                    error <= CLAIMED * scale.abs(),
+                    "{what}: {got} vs {want}, {:.1e} relative",
+                    error / scale.abs()
+                );
+                assert!(
+                    error <= estimate,
+                    "{what}: error {error:.3e} above its estimate {estimate:.3e}"
+                );
+            };
+            for (k, ((nm, em), er)) in x.modes.iter().zip(&e.modes).zip(&err.modes).enumerate() {
+                let mode = |q: &str| at(&format!("mode {} {q}", k + 1));
+                check(mode("omega"), nm.omega_rad_s, em.omega_rad_s, er.omega_rad_s, em.omega_rad_s);
+                check(mode("mass"), nm.mass_kg, em.mass_kg, er.mass_kg, em.mass_kg);
+                let (dn, de) = (nm.height_from_surface_m, em.height_from_surface_m);
+                check(mode("height"), dn, de, er.height_from_surface_m, de);
+                let (kn, ke) = (nm.wall_wave_per_displacement, em.wall_wave_per_displacement);
+                check(mode("wall wave"), kn, ke, er.wall_wave_per_displacement, ke);
+            }
+            check(
+                at("fixed mass"),
+                x.fixed_mass_kg,
+                e.fixed_mass_kg,
+                err.fixed_mass_kg,
+                e.liquid_mass_kg,
+            );
+            let (dn, de) = (x.fixed_height_memo_from_surface_m, e.fixed_height_memo_from_surface_m);
+            check(at("fixed height"), dn, de, err.fixed_height_memo_from_surface_m, de);
+            let (i_n, i_e) = (x.fixed_inertia_kg_m2, e.fixed_inertia_kg_m2);
+            check(at("I0"), i_n, i_e, err.fixed_inertia_kg_m2, i_e);
+        }
+    }
+}
+
+/// The mesh follows the modes asked for: without that, ω₁₂ was 3 % off and m₁₄ 60 % (with an estimate of 19 %).
+#[test]
+fn higher_modes_match_the_cylinder_within_their_estimates() {
+    check_cylinder_modes(&[1, 2, 3, 5, 8, 13, 20]);
+}
+
+/// As above up to the most modes the solver gives.
+#[test]
+#[ignore = "slow: about 30 s; run with --ignored (CI does)"]
+fn highest_modes_match_the_cylinder_within_their_estimates() {
+    check_cylinder_modes(&[30, 40, slosh::numeric::MAX_MODES]);
+}
+
+/// The half-full sphere's first three modes (converged values above) at every N's own mesh, within 1e-7 and within
+/// the model's estimate.
+#[test]
+fn half_full_sphere_modes_at_any_number_of_modes() {
+    let r = 2.0;
+    let sphere = AxisymmetricTank::sphere(r).unwrap();
+    let s = state(r);
+    let expected = [1.5601571738, 5.2755460467, 8.5044410650];
+    for n in [1, 3, 8, 20, 35] {
+        let result = AxisymmetricSolver::new(n).unwrap().model(&sphere, s).unwrap();
+        for (k, (mode, err)) in result.model.modes.iter().zip(&result.error.modes).take(3).enumerate() {
+            let exact = (expected[k] * s.accel_m_s2 / r).sqrt();
+            let error = (mode.omega_rad_s - exact).abs();
+            assert!(error < 1e-7 * exact, "N {n} mode {}: {}", k + 1, mode.omega_rad_s);
+            assert!(error <= err.omega_rad_s, "N {n} mode {}: {error:e} > {:e}", k + 1, err.omega_rad_s);
+        }
+    }
+}
+
+/// The checks every numerical model must pass: finite, masses ≥ 0, adding up to the liquid's within the estimate.
+fn assert_physical(result: &slosh::numeric::NumericModel, what: &str) {
+    let m = &result.model;
+    let mut total = m.fixed_mass_kg;
+    for mode in &m.modes {
+        assert!(mode.omega_rad_s.is_finite() && mode.omega_rad_s > 0.0, "{what}: {mode:?}");
+        assert!(mode.mass_kg.is_finite() && mode.mass_kg >= 0.0, "{what}: {mode:?}");
+        assert!(mode.height_from_surface_m.is_finite(), "{what}: {mode:?}");
+        total += mode.mass_kg;
+    }
+    assert!(m.fixed_mass_kg >= 0.0, "{what}: m0 {}", m.fixed_mass_kg);
+    assert!(m.fixed_height_memo_from_surface_m.is_finite() && m.fixed_inertia_kg_m2.is_finite());
+    let slack = result.error.fixed_mass_kg + 1e-12 * m.liquid_mass_kg;
+    assert!((total - m.liquid_mass_kg).abs() <= slack, "{what}: masses add to {total}");
+}
+
+/// A liquid layer thinner than 1/1000 of its free-surface radius is refused (`MIN_DEPTH_PER_RADIUS`), on both sides
+/// of the limit; above it the model is physical. Before, 1e-9 m in a 1 m cylinder gave NaN ω and negative masses,
+/// 2e-7 m a negative fixed mass, and a 0.1 mm film 1e4 m wide ω = NaN and m₁ = −7.7e13 kg.
+#[test]
+fn thin_layers_are_refused_below_the_depth_limit() {
+    use slosh::numeric::mesh::MIN_DEPTH_PER_RADIUS;
+    let cylinder = AxisymmetricTank::cylinder(0.5, 1.0, End::Flat, End::Flat).unwrap();
+    let wide = AxisymmetricTank::from_points(&[(0.0, 1e4), (1e-4, 1e4)]).unwrap();
+    let film = AxisymmetricTank::from_points(&[(0.0, 1.0), (0.01, 1.0)]).unwrap();
+    for n in [1, 3, 20] {
+        let solver = AxisymmetricSolver::new(n).unwrap();
+        for h in [1e-9, 2e-7, 0.99 * MIN_DEPTH_PER_RADIUS * 0.5] {
+            let refused = solver.model(&cylinder, state(h)).unwrap_err();
+            assert_eq!(refused.field, "fill_height_m", "{h}");
+        }
+        let ok = solver.model(&cylinder, state(1.01 * MIN_DEPTH_PER_RADIUS * 0.5)).unwrap();
+        assert_physical(&ok, "cylinder at the limit");
+        let by_volume = TankState {
+            fill: Fill::VolumeM3(0.1),
+            ..state(0.0)
+        };
+        assert!(solver.model(&wide, by_volume).is_err());
+        assert!(solver.model(&film, state(0.99e-3)).is_err());
+        assert_physical(&solver.model(&film, state(1.01e-3)).unwrap(), "film");
+        assert!(solver.frequencies(&film, state(0.99e-3), 1, 3).is_err());
+    }
+}
+
+/// Nearly empty and nearly full tanks of several shapes, at N = 1..20: physical models or, for an exactly full
+/// tank (no free surface), a refusal.
+#[test]
+fn extreme_fills_give_physical_models_or_refusals() {
+    let tanks = [
+        AxisymmetricTank::sphere(1.0).unwrap(),
+        AxisymmetricTank::capsule(0.5, 1.0).unwrap(),
+        AxisymmetricTank::cylinder(0.5, 1.0, End::Flat, End::Flat).unwrap(),
+        AxisymmetricTank::cylinder(0.5, 1.0, End::Ellipsoidal { depth_m: 0.2 }, End::Flat).unwrap(),
+    ];
+    for tank in &tanks {
+        let height = tank.height_m();
+        for n in [1, 3, 20] {
+            let solver = AxisymmetricSolver::new(n).unwrap();
+            for f in [1e-3, 0.02, 0.98, 1.0 - 1e-6, 1.0 - 1e-9] {
+                let what = format!("{tank:?} N {n} fill {f}");
+                match solver.model(tank, state(f * height)) {
+                    Ok(result) => assert_physical(&result, &what),
+                    Err(e) => assert_eq!(e.field, "fill_height_m", "{what}"),
+                }
+            }
+            let full = solver.model(tank, state(height)).unwrap_err();
+            assert!(full.problem.contains("full tank"), "{}", full.problem);
+        }
     }
 }

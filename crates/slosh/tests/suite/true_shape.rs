@@ -159,3 +159,32 @@ fn voyager_equivalent_cylinder_against_true_capsule() {
     let first = &rows[0];
     assert!((first.other.depth_m - first.base.depth_m - radius / 3.0).abs() < 1e-9);
 }
+
+/// The fill table's resolution follows the modes: a true-shape tank takes the solver's most modes (before, more
+/// than about 6 failed with "too few free-surface unknowns").
+#[test]
+fn true_shape_solver_gives_the_most_modes() {
+    use slosh::numeric::{AxisymmetricTank, MAX_MODES, Resolution};
+    let capsule = AxisymmetricTank::capsule(0.6477, 0.5).unwrap();
+    let solver = AxisymmetricSolver::new(MAX_MODES)
+        .and_then(|s| s.with_resolution(Resolution::fast(MAX_MODES)))
+        .unwrap();
+    let state = TankState {
+        fill: Fill::DepthM(0.3),
+        accel_m_s2: 1.0,
+        density_kg_m3: 1.0,
+    };
+    let result = solver.model(&capsule, state).unwrap();
+    assert_eq!(result.model.modes.len(), MAX_MODES);
+    let last = result.model.modes.last().unwrap();
+    assert!(result.error.modes.last().unwrap().omega_rad_s < 1e-4 * last.omega_rad_s);
+}
+
+/// The true-capsule preset's tables at the most modes.
+#[test]
+#[ignore = "slow: a 41-node table at 50 modes, about 20 s; run with --ignored (CI does)"]
+fn true_shape_tables_build_at_the_most_modes() {
+    let mission = preset("voyager-1973-true-capsule").unwrap();
+    let tables = slosh::mission::true_shape::tables(&mission, slosh::numeric::MAX_MODES).unwrap();
+    assert!(tables.iter().any(Option::is_some));
+}
