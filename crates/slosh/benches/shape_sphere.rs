@@ -1,10 +1,12 @@
-//! Issue #5 performance goals for the numerical producer. Run with `cargo bench -p slosh --bench shape_sphere`.
+//! The numerical producer in the library, at the resolution `slosh shape` uses by default
+//! ([`AxisymmetricSolver::new`]: degree 6 with the degree-8 estimate, the mesh following the modes asked for) and at
+//! [`Resolution::fast`] (the true-shape fill tables). Run with `cargo bench -p slosh --bench shape_sphere`; the whole
+//! command is timed by `cargo bench -p slosh-cli --bench shape_process`.
 //!
-//! - Half-full sphere, first 3 lateral modes, ω₁ within 1e-6 relative: at most 10 ms on one core.
-//! - A 100-fill table of a capsule tank: at most 0.5 s on two cores (rayon, two threads).
+//! - Half-full sphere, first 3 lateral modes: at most 10 ms on one core.
+//! - A 100-fill sweep of a capsule tank: at most 0.5 s on two cores (rayon, two threads), as `slosh shape --sweep`.
 //!
-//! Both use [`Resolution::fast`] (degree 6 with the degree-8 error estimate, one element per free-surface radius);
-//! the setup checks that ω₁ is within 1e-6 of the converged value and that the error estimate says so too.
+//! The setup checks that ω₁ is within 1e-7 of the converged value and that the error estimate says so too.
 
 use std::hint::black_box;
 
@@ -25,33 +27,30 @@ fn state(h: f64) -> TankState {
 }
 
 fn benches(c: &mut Criterion) {
-    let solver = AxisymmetricSolver::new(3)
-        .and_then(|s| s.with_resolution(Resolution::fast(3)))
+    let default = AxisymmetricSolver::new(3).expect("valid solver");
+    let fast = default
+        .with_resolution(Resolution::fast(3))
         .expect("valid solver");
     let sphere = AxisymmetricTank::sphere(1.0).expect("valid sphere");
-    let check = solver.model(&sphere, state(1.0)).expect("half-full sphere");
-    let omega = check.model.modes[0].omega_rad_s;
     let exact = HALF_FULL_LAMBDA_1.sqrt();
-    assert!(
-        (omega - exact).abs() < 1e-6 * exact,
-        "ω₁ {omega} vs {exact}"
-    );
-    assert!(check.error.modes[0].omega_rad_s < 1e-6 * exact);
-    c.bench_function("half_full_sphere_3_modes", |b| {
-        b.iter(|| {
-            black_box(
-                solver
-                    .model(&sphere, black_box(state(1.0)))
-                    .map(|m| m.model),
-            )
-        })
-    });
+    for solver in [&default, &fast] {
+        let check = solver.model(&sphere, state(1.0)).expect("half-full sphere");
+        let omega = check.model.modes[0].omega_rad_s;
+        assert!((omega - exact).abs() < 1e-7 * exact, "ω₁ {omega} vs {exact}");
+        assert!(check.error.modes[0].omega_rad_s < 1e-7 * exact);
+    }
+    for (name, solver) in [("half_full_sphere_3_modes", &default), ("half_full_sphere_3_modes_fast", &fast)] {
+        c.bench_function(name, |b| {
+            b.iter(|| black_box(solver.model(&sphere, black_box(state(1.0))).map(|m| m.model)))
+        });
+    }
+    let solver = default;
 
     // The memo's 51-in tank as a capsule (hemispherical ends), 1 m of straight wall.
     let capsule = AxisymmetricTank::capsule(0.6477, 1.0).expect("valid capsule");
     let height = capsule.height_m();
     let fills: Vec<f64> = (0..100)
-        .map(|k| height * (0.01 + 0.98 * k as f64 / 99.0))
+        .map(|k| height * (0.02 + 0.96 * k as f64 / 99.0))
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)

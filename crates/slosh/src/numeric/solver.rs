@@ -40,10 +40,33 @@
 //! theorem, so about the centre of mass **I = I_s − m d_cg²**. Then I₀ = I − Σ m_n l_n² − m₀ l₀² with the
 //! CG-preserving l₀, as for the cylinder (analytic/pitch.rs). Galerkin: the computed energy converges from below.
 //!
+//! ## Resolution
+//! Mode n has about n half-waves across the free surface (the cylinder's J₁(ξ_n r/a), ξ_n ≈ π(n + 1/4)) and decays
+//! with depth on the same length (e^{−ξ_n d/a}). [`Resolution::for_modes`] therefore puts about
+//! [`SURFACE_POINTS_PER_HALF_WAVE`] nodes per half-wave of the highest mode asked for along the surface (degree 6,
+//! ⌈0.75 N⌉ elements per radius, at least 2), with element heights growing by 1.5 per layer below it up to the bulk
+//! size of two elements per radius, and three geometric layers toward a contact line where the wall is not vertical
+//! (one where it is). The degree stays at 6 (8 for the estimate) and the elements multiply instead: refining by
+//! degree alone (10–14, 4–8 elements per radius) was seen to go wrong by up to 7e-2, where more elements at a
+//! moderate degree keep the pair p, p + 2 in its exponentially converging regime.
+//!
+//! At that resolution, on the flat cylinder at h/a = 0.01 to 3 and for every N up to [`MAX_MODES`] = 50 (each N on
+//! its own mesh), every output is within 1e-6 of the closed form (about 1e-8 seen) and within its estimate; the
+//! estimate itself is about 1e-5 relative (tests/suite/numeric.rs). The half-full sphere's first three modes are
+//! within 1e-7 of their converged values at every N. A 3-mode model takes a few milliseconds, a 50-mode one about a
+//! second; 50 is the documented maximum.
+//!
 //! ## Error estimate
 //! Every output is computed at degree p and p + 2 on the same mesh; the model is the p + 2 one and the error
-//! estimate is the absolute difference. With exponential (p) convergence this overestimates the error of the finer
-//! solution (tested against the analytic cylinder).
+//! estimate is the absolute difference, plus [`ROUNDING`] (1e-8, more for a shallow layer) of the quantity for the
+//! rounding error of the condensation, which the difference of two rounded solutions does not see. With
+//! exponential (p) convergence the difference overestimates the error of the finer solution (tested against the
+//! analytic cylinder for every mode up to 50).
+//!
+//! ## Refusals
+//! A layer shallower than 1/1000 of its free-surface radius is refused ([`super::mesh::MIN_DEPTH_PER_RADIUS`]
+//! says why), and so is any model with a number that is not finite or a negative mass (a last guard; not seen on any
+//! shape above that limit). A full tank has no free surface and no sloshing model: its fill is refused.
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::Serialize;
@@ -518,7 +541,15 @@ impl AxisymmetricSolver {
             ));
         }
         let h = Self::fill_height_m(tank, &state)?;
-        let mesh = Mesh::new(tank, h, self.resolution.mesh)?;
+        // Mode n of harmonic m has about n + m/2 half-waves across the radius (the zeros of J_m' near
+        // π(n + m/2 − 1/4)): the surface is refined for them as for the lateral modes.
+        let half_waves = count + m as usize / 2;
+        let surface = surface_elements(half_waves, self.resolution.degree, SURFACE_POINTS_PER_HALF_WAVE);
+        let spec = MeshSpec {
+            surface_elements_per_radius: surface.max(self.resolution.mesh.surface_elements_per_radius),
+            ..self.resolution.mesh
+        };
+        let mesh = Mesh::new(tank, h, spec)?;
         let fail = InputError::new("fill_height_m", h, "the surface eigenproblem failed");
         let p = self.resolution.degree;
         let coarse = surface_modes(&condense(&mesh, p, m)?, count, m == 0).ok_or(fail.clone())?;

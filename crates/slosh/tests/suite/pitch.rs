@@ -80,7 +80,9 @@ fn sphere_fixed_inertia_vanishes_as_modes_are_added() {
             if n < 20 {
                 assert!(ratio > 0.0 && ratio < previous, "h={h} N={n}: {ratio:e}");
             } else {
-                assert!(ratio.abs() < 2e-7, "h={h} N={n}: {ratio:e}");
+                // The modes beyond the 20th: 1.5e-6 of I at h = 1.6, where the wall meets the surface at an angle
+                // other than 90° and the tail falls off slowly (a mesh too coarse for 20 modes hid it).
+                assert!(ratio.abs() < 3e-6, "h={h} N={n}: {ratio:e}");
             }
             previous = ratio;
         }
