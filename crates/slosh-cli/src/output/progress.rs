@@ -14,6 +14,7 @@ pub struct Progress {
     done: usize,
     enabled: bool,
     drawn: Option<Instant>,
+    started: Instant,
 }
 
 impl Progress {
@@ -23,6 +24,7 @@ impl Progress {
             done: 0,
             enabled: std::io::stderr().is_terminal(),
             drawn: None,
+            started: Instant::now(),
         }
     }
 
@@ -36,12 +38,23 @@ impl Progress {
         let filled = WIDTH * self.done / self.total;
         let _ = write!(
             std::io::stderr(),
-            "\r\x1b[2K[{}{}] {}/{} {what}",
+            "\r\x1b[2K[{}{}] {}/{} {what}{}",
             "#".repeat(filled),
             " ".repeat(WIDTH - filled),
             self.done,
-            self.total
+            self.total,
+            self.eta()
         );
+    }
+
+    /// ", about N s left" at the rate so far, once something is done.
+    fn eta(&self) -> String {
+        if self.done == 0 || self.done >= self.total {
+            return String::new();
+        }
+        let per_item = self.started.elapsed().as_secs_f64() / self.done as f64;
+        let left = per_item * (self.total - self.done) as f64;
+        format!(", about {left:.0} s left")
     }
 
     /// For work whose size is known only once it has begun (the figures, after the flight).

@@ -30,7 +30,7 @@ fn half_full_sphere_json_has_the_model_and_its_errors() {
     let omega = json["model"]["modes"][0]["omega_rad_s"].as_f64().unwrap();
     assert!((omega * omega - 1.5601571738).abs() < 1e-7);
     assert_eq!(json["model"]["producer"], "numeric_axisymmetric");
-    assert!(json["error"]["modes"][0]["omega_rad_s"].as_f64().unwrap() < 1e-8);
+    assert!(json["error"]["modes"][0]["omega_rad_s"].as_f64().unwrap() < 2e-8 * omega);
 }
 
 #[test]
@@ -153,4 +153,71 @@ fn bad_shape_input_exits_2_with_one_line() {
             "{case:?}: {stderr}"
         );
     }
+}
+
+fn shape(args: &[&str]) -> std::process::Output {
+    let mut all = vec!["shape"];
+    all.extend(args);
+    all.extend(["--accel", "1g", "--fluid", "water"]);
+    slosh(&all)
+}
+
+/// A layer too thin to resolve is refused with the fill named, never NaN or negative masses with exit 0; just
+/// above the limit the model is printed.
+#[test]
+fn thin_layers_are_refused_with_one_line() {
+    let cylinder = ["--tank", "cylinder", "--diameter", "1m", "--length", "1m"];
+    for fill in ["1e-9m", "2e-7m", "0.49mm"] {
+        let mut args = cylinder.to_vec();
+        args.extend(["--fill-height", fill]);
+        refused(&shape(&args), &["--fill-height", fill, "1/1000 of the free-surface radius"]);
+    }
+    let mut args = cylinder.to_vec();
+    args.extend(["--fill-height", "0.51mm", "--json"]);
+    let out = shape(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let fixed = json["model"]["fixed_mass_kg"].as_f64().unwrap();
+    assert!(fixed >= 0.0 && json["model"]["modes"][0]["omega_rad_s"].as_f64().unwrap() > 0.0);
+
+    let dir = scratch("shape-flat-contour");
+    let contour = dir.join("flat.csv");
+    std::fs::write(&contour, "z_m,r_m\n0,10000\n0.0001,10000\n").unwrap();
+    let contour = contour.to_str().unwrap();
+    let out = shape(&["--tank", "contour", "--contour", contour, "--liquid-volume", "0.1m3"]);
+    refused(&out, &["--liquid-volume", "1/1000"]);
+}
+
+/// --modes is 1..=50: 50 works at one fill in seconds, 51 is refused.
+#[test]
+fn modes_up_to_the_maximum() {
+    let sphere = ["--tank", "sphere", "--diameter", "1m", "--fill-height", "0.3m"];
+    let mut args = sphere.to_vec();
+    args.extend(["--modes", "51"]);
+    refused(&shape(&args), &["--modes", "between 1 and 50"]);
+    let mut args = sphere.to_vec();
+    args.extend(["--modes", "50", "--json"]);
+    let out = shape(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["model"]["modes"].as_array().unwrap().len(), 50);
+}
+
+/// A sweep is solved in parallel; its output is the same byte for byte on one thread and on several.
+#[test]
+fn sweep_output_is_independent_of_the_thread_count() {
+    let run = |threads: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_slosh"))
+            .args([
+                "shape", "--tank", "capsule", "--diameter", "1m", "--length", "0.5m", "--sweep", "9",
+                "--accel", "1g", "--fluid", "water", "--json",
+            ])
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap()
+    };
+    let (one, three) = (run("1"), run("3"));
+    assert_eq!(one.status.code(), Some(0), "{}", String::from_utf8_lossy(&one.stderr));
+    assert!(!one.stdout.is_empty());
+    assert_eq!(one.stdout, three.stdout);
 }

@@ -1,6 +1,7 @@
 //! `slosh shape`: any axisymmetric tank by the numerical solver (issue #5), one fill or a sweep, table, JSON or CSV.
 
 pub mod plots;
+mod solve;
 
 use std::io::Write;
 
@@ -82,16 +83,18 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
     .unwrap_or_else(|| {
         slosh::fluid::Fluid::new("custom", density, 1.0, None).expect("density checked positive")
     });
-    let mut reports = Vec::with_capacity(fills.len());
-    for (fill, arg, text) in fills {
-        let state = TankState {
+    let states: Vec<TankState> = fills
+        .iter()
+        .map(|&(fill, ..)| TankState {
             fill,
             accel_m_s2: accel,
             density_kg_m3: density,
-        };
-        let mut result = solver
-            .model(&tank, state)
-            .map_err(|e| lib(arg, &text, &e))?;
+        })
+        .collect();
+    let results = solve::models(&solver, &tank, &states);
+    let mut reports = Vec::with_capacity(fills.len());
+    for ((_, arg, text), result) in fills.iter().zip(results) {
+        let mut result = result.map_err(|e| lib(arg, text, &e))?;
         if !damping.is_none() {
             let fluid_needed = damping.wall.is_some() && fluid.kinematic_viscosity_m2_s.is_none();
             if fluid_needed {

@@ -1,0 +1,41 @@
+//! `slosh shape` as the user runs it: the whole process (start, parse, solve at the command's default resolution,
+//! print), timed by spawning the built binary. Run with `cargo bench -p slosh-cli --bench shape_process`.
+//!
+//! Goals: one fill at most 10 ms, a 100-fill capsule sweep at most 0.5 s, on this machine's two cores. The machine's
+//! speed varies from day to day, so the guide quotes each figure with its ratio to `process_start`, the same binary
+//! doing no work (`slosh --version`), timed in the same run.
+
+use std::process::{Command, Stdio};
+
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn run(args: &[&str]) {
+    let status = Command::new(env!("CARGO_BIN_EXE_slosh"))
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .expect("run slosh");
+    assert!(status.success(), "slosh {args:?}");
+}
+
+const FLUID: [&str; 4] = ["--accel", "1g", "--fluid", "water"];
+
+fn benches(c: &mut Criterion) {
+    let mut group = c.benchmark_group("shape_process");
+    group.sample_size(20);
+    group.bench_function("process_start", |b| b.iter(|| run(&["--version"])));
+    let sphere = ["shape", "--tank", "sphere", "--diameter", "2m", "--fill-height", "1m"];
+    group.bench_function("half_full_sphere_3_modes", |b| {
+        b.iter(|| run(&[&sphere[..], &FLUID[..]].concat()))
+    });
+    let sweep = ["shape", "--tank", "capsule", "--diameter", "51in", "--length", "1m", "--sweep", "100"];
+    group.sample_size(10);
+    group.bench_function("capsule_sweep_100_fills_3_modes", |b| {
+        b.iter(|| run(&[&sweep[..], &FLUID[..]].concat()))
+    });
+    group.finish();
+}
+
+criterion_group!(shape, benches);
+criterion_main!(shape);
