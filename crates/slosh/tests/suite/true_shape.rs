@@ -182,7 +182,7 @@ fn true_shape_solver_gives_the_most_modes() {
 
 /// The true-capsule preset's tables at the most modes.
 #[test]
-#[ignore = "slow: a 41-node table at 50 modes, about 20 s; run with --ignored (CI does)"]
+#[ignore = "slow: a 41-node table at 50 modes, one to several minutes; run with --ignored (CI does)"]
 fn true_shape_tables_build_at_the_most_modes() {
     let mission = preset("voyager-1973-true-capsule").unwrap();
     let tables = slosh::mission::true_shape::tables(&mission, slosh::numeric::MAX_MODES).unwrap();
