@@ -25,11 +25,29 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("shape_process");
     group.sample_size(20);
     group.bench_function("process_start", |b| b.iter(|| run(&["--version"])));
-    let sphere = ["shape", "--tank", "sphere", "--diameter", "2m", "--fill-height", "1m"];
+    let sphere = [
+        "shape",
+        "--tank",
+        "sphere",
+        "--diameter",
+        "2m",
+        "--fill-height",
+        "1m",
+    ];
     group.bench_function("half_full_sphere_3_modes", |b| {
         b.iter(|| run(&[&sphere[..], &FLUID[..]].concat()))
     });
-    let sweep = ["shape", "--tank", "capsule", "--diameter", "51in", "--length", "1m", "--sweep", "100"];
+    let sweep = [
+        "shape",
+        "--tank",
+        "capsule",
+        "--diameter",
+        "51in",
+        "--length",
+        "1m",
+        "--sweep",
+        "100",
+    ];
     group.sample_size(10);
     group.bench_function("capsule_sweep_100_fills_3_modes", |b| {
         b.iter(|| run(&[&sweep[..], &FLUID[..]].concat()))

@@ -172,7 +172,8 @@ pub struct ShapeArgs {
     /// Liquid density, overriding the fluid's (e.g. 90.48lbm/ft3).
     #[arg(long, allow_hyphen_values = true)]
     pub density: Option<String>,
-    /// Number of lateral slosh modes N (1..=50).
+    /// Number of lateral slosh modes N (1..=50). The mesh follows N: a fill takes milliseconds at 3, about a second
+    /// at 50.
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     #[command(flatten)]

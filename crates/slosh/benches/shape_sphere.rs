@@ -36,12 +36,24 @@ fn benches(c: &mut Criterion) {
     for solver in [&default, &fast] {
         let check = solver.model(&sphere, state(1.0)).expect("half-full sphere");
         let omega = check.model.modes[0].omega_rad_s;
-        assert!((omega - exact).abs() < 1e-7 * exact, "ω₁ {omega} vs {exact}");
+        assert!(
+            (omega - exact).abs() < 1e-7 * exact,
+            "ω₁ {omega} vs {exact}"
+        );
         assert!(check.error.modes[0].omega_rad_s < 1e-7 * exact);
     }
-    for (name, solver) in [("half_full_sphere_3_modes", &default), ("half_full_sphere_3_modes_fast", &fast)] {
+    for (name, solver) in [
+        ("half_full_sphere_3_modes", &default),
+        ("half_full_sphere_3_modes_fast", &fast),
+    ] {
         c.bench_function(name, |b| {
-            b.iter(|| black_box(solver.model(&sphere, black_box(state(1.0))).map(|m| m.model)))
+            b.iter(|| {
+                black_box(
+                    solver
+                        .model(&sphere, black_box(state(1.0)))
+                        .map(|m| m.model),
+                )
+            })
         });
     }
     let solver = default;

@@ -170,12 +170,20 @@ fn thin_layers_are_refused_with_one_line() {
     for fill in ["1e-9m", "2e-7m", "0.49mm"] {
         let mut args = cylinder.to_vec();
         args.extend(["--fill-height", fill]);
-        refused(&shape(&args), &["--fill-height", fill, "1/1000 of the free-surface radius"]);
+        refused(
+            &shape(&args),
+            &["--fill-height", fill, "1/1000 of the free-surface radius"],
+        );
     }
     let mut args = cylinder.to_vec();
     args.extend(["--fill-height", "0.51mm", "--json"]);
     let out = shape(&args);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     let fixed = json["model"]["fixed_mass_kg"].as_f64().unwrap();
     assert!(fixed >= 0.0 && json["model"]["modes"][0]["omega_rad_s"].as_f64().unwrap() > 0.0);
@@ -184,21 +192,40 @@ fn thin_layers_are_refused_with_one_line() {
     let contour = dir.join("flat.csv");
     std::fs::write(&contour, "z_m,r_m\n0,10000\n0.0001,10000\n").unwrap();
     let contour = contour.to_str().unwrap();
-    let out = shape(&["--tank", "contour", "--contour", contour, "--liquid-volume", "0.1m3"]);
+    let out = shape(&[
+        "--tank",
+        "contour",
+        "--contour",
+        contour,
+        "--liquid-volume",
+        "0.1m3",
+    ]);
     refused(&out, &["--liquid-volume", "1/1000"]);
 }
 
 /// --modes is 1..=50: 50 works at one fill in seconds, 51 is refused.
 #[test]
 fn modes_up_to_the_maximum() {
-    let sphere = ["--tank", "sphere", "--diameter", "1m", "--fill-height", "0.3m"];
+    let sphere = [
+        "--tank",
+        "sphere",
+        "--diameter",
+        "1m",
+        "--fill-height",
+        "0.3m",
+    ];
     let mut args = sphere.to_vec();
     args.extend(["--modes", "51"]);
     refused(&shape(&args), &["--modes", "between 1 and 50"]);
     let mut args = sphere.to_vec();
     args.extend(["--modes", "50", "--json"]);
     let out = shape(&args);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["model"]["modes"].as_array().unwrap().len(), 50);
 }
@@ -209,15 +236,32 @@ fn sweep_output_is_independent_of_the_thread_count() {
     let run = |threads: &str| {
         std::process::Command::new(env!("CARGO_BIN_EXE_slosh"))
             .args([
-                "shape", "--tank", "capsule", "--diameter", "1m", "--length", "0.5m", "--sweep", "9",
-                "--accel", "1g", "--fluid", "water", "--json",
+                "shape",
+                "--tank",
+                "capsule",
+                "--diameter",
+                "1m",
+                "--length",
+                "0.5m",
+                "--sweep",
+                "9",
+                "--accel",
+                "1g",
+                "--fluid",
+                "water",
+                "--json",
             ])
             .env("RAYON_NUM_THREADS", threads)
             .output()
             .unwrap()
     };
     let (one, three) = (run("1"), run("3"));
-    assert_eq!(one.status.code(), Some(0), "{}", String::from_utf8_lossy(&one.stderr));
+    assert_eq!(
+        one.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&one.stderr)
+    );
     assert!(!one.stdout.is_empty());
     assert_eq!(one.stdout, three.stdout);
 }

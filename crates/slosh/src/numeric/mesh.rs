@@ -196,7 +196,11 @@ impl Mesh {
             .collect();
         // Near the free surface, elements of the surface's own size (the modes' scale); the same on the bottom,
         // which shares the top's breakpoints.
-        let surface = contact_radius / spec.surface_elements_per_radius.max(spec.elements_per_radius).max(1) as f64;
+        let surface = contact_radius
+            / spec
+                .surface_elements_per_radius
+                .max(spec.elements_per_radius)
+                .max(1) as f64;
         let (bottom, top) = paired_breaks(
             (split, &bottom_fixed, size),
             (contact_radius, &[], surface),

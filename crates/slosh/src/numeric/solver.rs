@@ -163,7 +163,11 @@ impl Resolution {
             degree: 6,
             mesh: MeshSpec {
                 elements_per_radius: 2,
-                surface_elements_per_radius: surface_elements(n_modes, 6, SURFACE_POINTS_PER_HALF_WAVE),
+                surface_elements_per_radius: surface_elements(
+                    n_modes,
+                    6,
+                    SURFACE_POINTS_PER_HALF_WAVE,
+                ),
                 corner_layers: 3,
                 grading: 0.2,
             },
@@ -178,7 +182,11 @@ impl Resolution {
             degree: 6,
             mesh: MeshSpec {
                 elements_per_radius: 1,
-                surface_elements_per_radius: surface_elements(n_modes, 6, SURFACE_POINTS_PER_HALF_WAVE),
+                surface_elements_per_radius: surface_elements(
+                    n_modes,
+                    6,
+                    SURFACE_POINTS_PER_HALF_WAVE,
+                ),
                 corner_layers: 0,
                 grading: 0.2,
             },
@@ -243,14 +251,20 @@ fn rounding(contact_radius_m: f64, fill_height_m: f64) -> f64 {
 /// The error estimate of `fine` (degree p + 2): its difference from `coarse` (degree p), plus [`ROUNDING`] of each
 /// quantity, of the liquid's mass for the fixed mass (a difference of masses), and of the terms whose difference
 /// gives the fixed height and inertia.
-fn estimate(fine: &MechanicalModel, coarse: &MechanicalModel, contact_radius_m: f64) -> ModelErrors {
+fn estimate(
+    fine: &MechanicalModel,
+    coarse: &MechanicalModel,
+    contact_radius_m: f64,
+) -> ModelErrors {
     let eps = rounding(contact_radius_m, fine.fill_height_m);
     let diff = |a: f64, b: f64, scale: f64| (a - b).abs() + eps * scale.abs();
     let m = fine.liquid_mass_kg;
     let tail: f64 = fine
         .modes
         .iter()
-        .map(|s| s.mass_kg * (s.height_from_surface_m.abs() + fine.accel_m_s2 / s.omega_rad_s.powi(2)))
+        .map(|s| {
+            s.mass_kg * (s.height_from_surface_m.abs() + fine.accel_m_s2 / s.omega_rad_s.powi(2))
+        })
         .sum();
     let d0 = fine.fixed_height_memo_from_surface_m;
     let moment_scale = (fine.fixed_mass_kg * d0).abs() + tail;
@@ -299,10 +313,23 @@ fn resolved(model: &MechanicalModel, error: &ModelErrors) -> Result<(), InputErr
         "gives a model the solver cannot resolve (a frequency or mass that is not finite or is negative)",
     );
     let modes_ok = model.modes.iter().zip(&error.modes).all(|(m, e)| {
-        [m.omega_rad_s, m.mass_kg, m.height_from_surface_m, m.wall_wave_per_displacement]
-            .iter()
-            .chain([e.omega_rad_s, e.mass_kg, e.height_from_surface_m, e.wall_wave_per_displacement].iter())
-            .all(|v| v.is_finite())
+        [
+            m.omega_rad_s,
+            m.mass_kg,
+            m.height_from_surface_m,
+            m.wall_wave_per_displacement,
+        ]
+        .iter()
+        .chain(
+            [
+                e.omega_rad_s,
+                e.mass_kg,
+                e.height_from_surface_m,
+                e.wall_wave_per_displacement,
+            ]
+            .iter(),
+        )
+        .all(|v| v.is_finite())
             && m.omega_rad_s > 0.0
             && m.mass_kg >= 0.0
     });
@@ -544,9 +571,14 @@ impl AxisymmetricSolver {
         // Mode n of harmonic m has about n + m/2 half-waves across the radius (the zeros of J_m' near
         // π(n + m/2 − 1/4)): the surface is refined for them as for the lateral modes.
         let half_waves = count + m as usize / 2;
-        let surface = surface_elements(half_waves, self.resolution.degree, SURFACE_POINTS_PER_HALF_WAVE);
+        let surface = surface_elements(
+            half_waves,
+            self.resolution.degree,
+            SURFACE_POINTS_PER_HALF_WAVE,
+        );
         let spec = MeshSpec {
-            surface_elements_per_radius: surface.max(self.resolution.mesh.surface_elements_per_radius),
+            surface_elements_per_radius: surface
+                .max(self.resolution.mesh.surface_elements_per_radius),
             ..self.resolution.mesh
         };
         let mesh = Mesh::new(tank, h, spec)?;

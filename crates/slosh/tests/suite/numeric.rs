@@ -639,7 +639,13 @@ fn check_cylinder_modes(n_set: &[usize]) {
             };
             for (k, ((nm, em), er)) in x.modes.iter().zip(&e.modes).zip(&err.modes).enumerate() {
                 let mode = |q: &str| at(&format!("mode {} {q}", k + 1));
-                check(mode("omega"), nm.omega_rad_s, em.omega_rad_s, er.omega_rad_s, em.omega_rad_s);
+                check(
+                    mode("omega"),
+                    nm.omega_rad_s,
+                    em.omega_rad_s,
+                    er.omega_rad_s,
+                    em.omega_rad_s,
+                );
                 check(mode("mass"), nm.mass_kg, em.mass_kg, er.mass_kg, em.mass_kg);
                 let (dn, de) = (nm.height_from_surface_m, em.height_from_surface_m);
                 check(mode("height"), dn, de, er.height_from_surface_m, de);
@@ -653,8 +659,17 @@ fn check_cylinder_modes(n_set: &[usize]) {
                 err.fixed_mass_kg,
                 e.liquid_mass_kg,
             );
-            let (dn, de) = (x.fixed_height_memo_from_surface_m, e.fixed_height_memo_from_surface_m);
-            check(at("fixed height"), dn, de, err.fixed_height_memo_from_surface_m, de);
+            let (dn, de) = (
+                x.fixed_height_memo_from_surface_m,
+                e.fixed_height_memo_from_surface_m,
+            );
+            check(
+                at("fixed height"),
+                dn,
+                de,
+                err.fixed_height_memo_from_surface_m,
+                de,
+            );
             let (i_n, i_e) = (x.fixed_inertia_kg_m2, e.fixed_inertia_kg_m2);
             check(at("I0"), i_n, i_e, err.fixed_inertia_kg_m2, i_e);
         }
@@ -683,12 +698,32 @@ fn half_full_sphere_modes_at_any_number_of_modes() {
     let s = state(r);
     let expected = [1.5601571738, 5.2755460467, 8.5044410650];
     for n in [1, 3, 8, 20, 35] {
-        let result = AxisymmetricSolver::new(n).unwrap().model(&sphere, s).unwrap();
-        for (k, (mode, err)) in result.model.modes.iter().zip(&result.error.modes).take(3).enumerate() {
+        let result = AxisymmetricSolver::new(n)
+            .unwrap()
+            .model(&sphere, s)
+            .unwrap();
+        for (k, (mode, err)) in result
+            .model
+            .modes
+            .iter()
+            .zip(&result.error.modes)
+            .take(3)
+            .enumerate()
+        {
             let exact = (expected[k] * s.accel_m_s2 / r).sqrt();
             let error = (mode.omega_rad_s - exact).abs();
-            assert!(error < 1e-7 * exact, "N {n} mode {}: {}", k + 1, mode.omega_rad_s);
-            assert!(error <= err.omega_rad_s, "N {n} mode {}: {error:e} > {:e}", k + 1, err.omega_rad_s);
+            assert!(
+                error < 1e-7 * exact,
+                "N {n} mode {}: {}",
+                k + 1,
+                mode.omega_rad_s
+            );
+            assert!(
+                error <= err.omega_rad_s,
+                "N {n} mode {}: {error:e} > {:e}",
+                k + 1,
+                err.omega_rad_s
+            );
         }
     }
 }
@@ -698,15 +733,24 @@ fn assert_physical(result: &slosh::numeric::NumericModel, what: &str) {
     let m = &result.model;
     let mut total = m.fixed_mass_kg;
     for mode in &m.modes {
-        assert!(mode.omega_rad_s.is_finite() && mode.omega_rad_s > 0.0, "{what}: {mode:?}");
-        assert!(mode.mass_kg.is_finite() && mode.mass_kg >= 0.0, "{what}: {mode:?}");
+        assert!(
+            mode.omega_rad_s.is_finite() && mode.omega_rad_s > 0.0,
+            "{what}: {mode:?}"
+        );
+        assert!(
+            mode.mass_kg.is_finite() && mode.mass_kg >= 0.0,
+            "{what}: {mode:?}"
+        );
         assert!(mode.height_from_surface_m.is_finite(), "{what}: {mode:?}");
         total += mode.mass_kg;
     }
     assert!(m.fixed_mass_kg >= 0.0, "{what}: m0 {}", m.fixed_mass_kg);
     assert!(m.fixed_height_memo_from_surface_m.is_finite() && m.fixed_inertia_kg_m2.is_finite());
     let slack = result.error.fixed_mass_kg + 1e-12 * m.liquid_mass_kg;
-    assert!((total - m.liquid_mass_kg).abs() <= slack, "{what}: masses add to {total}");
+    assert!(
+        (total - m.liquid_mass_kg).abs() <= slack,
+        "{what}: masses add to {total}"
+    );
 }
 
 /// A liquid layer thinner than 1/1000 of its free-surface radius is refused (`MIN_DEPTH_PER_RADIUS`), on both sides
@@ -724,7 +768,9 @@ fn thin_layers_are_refused_below_the_depth_limit() {
             let refused = solver.model(&cylinder, state(h)).unwrap_err();
             assert_eq!(refused.field, "fill_height_m", "{h}");
         }
-        let ok = solver.model(&cylinder, state(1.01 * MIN_DEPTH_PER_RADIUS * 0.5)).unwrap();
+        let ok = solver
+            .model(&cylinder, state(1.01 * MIN_DEPTH_PER_RADIUS * 0.5))
+            .unwrap();
         assert_physical(&ok, "cylinder at the limit");
         let by_volume = TankState {
             fill: Fill::VolumeM3(0.1),
