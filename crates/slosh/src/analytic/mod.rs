@@ -41,9 +41,13 @@
 //! T. A. Lance, *Analysis of Propellant Slosh Dynamics and Generation of an Equivalent Mechanical Model for Use in
 //! Preliminary Voyager Autopilot Design Studies*, NASA JPL TM 33-306, 1966.
 
+mod batch;
 pub mod fluid_series;
 pub mod pitch;
 mod pitch_fast;
+mod vector_exp;
+
+pub use batch::{BatchError, CylinderBatch, CylinderBatchOut};
 
 use crate::bessel::bessel_j_prime_zeros;
 use crate::error::{InputError, require_positive};
