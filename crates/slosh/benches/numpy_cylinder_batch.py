@@ -189,12 +189,39 @@ def states(count):
     return 0.1 + 2.0 * draws[:, 0], 0.01 + 5.0 * draws[:, 1], 1e-3 + 30.0 * draws[:, 2], np.full(count, 1000.0)
 
 
+def dump(path, a, h, g, rho):
+    """The cross-check table of crates/slosh/src/analytic/batch/tests.rs: inputs and every output, 17 significant digits."""
+    omega, mass, height, m0, d0, i0 = model(a, h, g, rho)
+    columns = ["radius_m", "depth_m", "accel_m_s2", "density_kg_m3"]
+    columns += [f"{q}_{k + 1}" for k in range(N_MODES) for q in ("omega_rad_s", "mass_kg", "height_m")]
+    columns += ["fixed_mass_kg", "fixed_height_m", "fixed_inertia_kg_m2"]
+    with open(path, "w") as out:
+        out.write(",".join(columns) + "\n")
+        for i in range(len(a)):
+            row = [a[i], h[i], g[i], rho[i]]
+            row += [v[k, i] for k in range(N_MODES) for v in (omega, mass, height)]
+            row += [m0[i], d0[i], i0[i]]
+            out.write(",".join(f"{v:.17g}" for v in row) + "\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--states", type=int, default=1_000_000)
     parser.add_argument("--repeats", type=int, default=10)
+    parser.add_argument("--dump", metavar="CSV", help="write the first 64 states and their model, and stop")
     args = parser.parse_args()
     a, h, g, rho = states(args.states)
+    if args.dump:
+        # The first 60 states and four more from the shallow and deep forms of I/(m a^2).
+        extra = np.array([1e-4, 0.05, 20.0, 1e3])
+        dump(
+            args.dump,
+            np.concatenate([a[:60], np.ones(4)]),
+            np.concatenate([h[:60], extra]),
+            np.concatenate([g[:60], np.full(4, 9.80665)]),
+            np.concatenate([rho[:60], np.full(4, 1000.0)]),
+        )
+        return
     model(a[:1000], h[:1000], g[:1000], rho[:1000])  # warm-up
     times = []
     for _ in range(args.repeats):

@@ -103,16 +103,17 @@ impl Columns {
     }
 }
 
-/// Every arch the tests exercise, whatever the machine has: pulp's portable 1-, 2-, 4- and 8-lane emulations, the
-/// arch dispatched at run time (AVX2 where the processor has it), and the public entry point.
-const ARCHS: [&str; 6] = [
-    "scalar",
-    "2 lanes",
-    "4 lanes",
-    "8 lanes",
-    "dispatched",
-    "model_batch",
-];
+/// Every arch the tests exercise: pulp's portable 1-, 2-, 4- and 8-lane emulations (on any machine), AVX2 where the
+/// processor has it, the arch dispatched at run time (AVX-512 where the processor has it), and the public entry.
+fn archs() -> Vec<&'static str> {
+    let mut archs = vec!["scalar", "2 lanes", "4 lanes", "8 lanes"];
+    #[cfg(target_arch = "x86_64")]
+    if pulp::x86::V3::try_new().is_some() {
+        archs.push("avx2");
+    }
+    archs.extend(["dispatched", "model_batch"]);
+    archs
+}
 
 fn run_on(
     arch: &str,
@@ -132,6 +133,8 @@ fn run_on(
         "2 lanes" => modes.model_batch_on(Scalar128b, states, out),
         "4 lanes" => modes.model_batch_on(Scalar256b, states, out),
         "8 lanes" => modes.model_batch_on(Scalar512b, states, out),
+        #[cfg(target_arch = "x86_64")]
+        "avx2" => modes.model_batch_on(pulp::x86::V3::try_new().unwrap(), states, out),
         "dispatched" => pulp::Arch::new().dispatch(Dispatched(modes, states, out)),
         _ => modes.model_batch(states, out),
     }
@@ -154,7 +157,7 @@ fn agrees_with_the_scalar_path_on_every_arch() {
         let modes = CylinderModes::new(n).unwrap();
         let scalar: Vec<MechanicalModel> =
             states.iter().map(|&s| modes.model(s).unwrap()).collect();
-        for arch in ARCHS {
+        for arch in archs() {
             let mut out = Outputs::new(states.len(), n);
             run_on(arch, &modes, columns.batch(), out.view()).unwrap();
             let mut worst = [0.0f64; 6];
@@ -332,7 +335,7 @@ fn refuses_what_the_scalar_path_refuses_naming_the_element() {
                         .map(|source| BatchError::Element { index: i, source }.to_string())
                 });
                 let columns = Columns::of(&states);
-                for arch in ARCHS {
+                for arch in archs() {
                     let mut out = Outputs::new(len, 3);
                     let got = run_on(arch, &modes, columns.batch(), out.view())
                         .err()
@@ -386,4 +389,51 @@ fn refuses_slices_of_the_wrong_length() {
     let empty = Columns::of(&[]);
     let mut out = Outputs::new(0, 2);
     modes.model_batch(empty.batch(), out.view()).unwrap();
+}
+
+/// The batch against the NumPy peer of the benchmark (`benches/numpy_cylinder_batch.py --dump`, its output
+/// committed beside this file): the same formulas written again in NumPy, with SciPy's zeros of J1' and I/(m a²)'s
+/// Chebyshev pieces built there from its own summation of the series, on 60 of the benchmark's states and 4 from
+/// the shallow and deep forms. Agreement to 1e-12 relative (9.3e-13 at worst: NumPy takes e^{−x} and e^{−x} − 1
+/// from exp and expm1 everywhere, and its tables differ in the last bits).
+#[test]
+fn agrees_with_the_numpy_peer() {
+    let text = include_str!("numpy_reference.csv");
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|line| line.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let states: Vec<CylinderState> = rows
+        .iter()
+        .map(|r| CylinderState {
+            radius_m: r[0],
+            depth_m: r[1],
+            accel_m_s2: r[2],
+            density_kg_m3: r[3],
+        })
+        .collect();
+    let (len, n) = (states.len(), 3);
+    let modes = CylinderModes::new(n).unwrap();
+    let columns = Columns::of(&states);
+    let mut out = Outputs::new(len, n);
+    modes.model_batch(columns.batch(), out.view()).unwrap();
+    let mut worst = 0.0f64;
+    for (i, row) in rows.iter().enumerate() {
+        let mut got = Vec::new();
+        for k in 0..n {
+            got.extend(out.per_mode.iter().map(|v| v[k * len + i]));
+        }
+        got.extend(out.fixed.iter().map(|v| v[i]));
+        for (j, (&got, &want)) in got.iter().zip(&row[4..]).enumerate() {
+            let rel = relative(got, want);
+            worst = worst.max(rel);
+            assert!(
+                rel <= 1e-12,
+                "state {i}, column {}: {got} against {want}",
+                j + 4
+            );
+        }
+    }
+    println!("worst relative difference from NumPy {worst:e}");
 }
