@@ -104,7 +104,7 @@ impl Columns {
 }
 
 /// Every arch the tests exercise: pulp's portable 1-, 2-, 4- and 8-lane emulations (on any machine), AVX2 where the
-/// processor has it, the arch dispatched at run time (AVX-512 where the processor has it), and the public entry.
+/// processor has it, the arch dispatched at run time, and the public entry.
 fn archs() -> Vec<&'static str> {
     let mut archs = vec!["scalar", "2 lanes", "4 lanes", "8 lanes"];
     #[cfg(target_arch = "x86_64")]
