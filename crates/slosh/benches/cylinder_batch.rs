@@ -4,7 +4,9 @@
 //! to back:
 //!
 //! ```sh
-//! cargo bench -p slosh --bench cylinder_batch && python3 crates/slosh/benches/numpy_cylinder_batch.py
+//! python3 -m venv /tmp/np && /tmp/np/bin/pip install numpy scipy
+//! cargo bench -p slosh --bench cylinder_batch -- --warm-up-time 2 --measurement-time 5 \
+//!   && /tmp/np/bin/python crates/slosh/benches/numpy_cylinder_batch.py --repeats 5
 //! ```
 
 use std::hint::black_box;
