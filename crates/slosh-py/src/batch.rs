@@ -5,8 +5,8 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use slosh::analytic::{CylinderModes, CylinderState};
-use slosh::{InputError, MechanicalModel};
+use slosh::InputError;
+use slosh::analytic::{BatchError, CylinderBatch, CylinderBatchOut, CylinderModes};
 
 use crate::convert::value_error;
 
@@ -36,46 +36,36 @@ impl BatchOut {
     }
 }
 
-/// The library's batch entry point for the flat cylinder: every state of the four slices into `out`, or the index
-/// of the first state the library refuses with its error. Today a loop over `CylinderModes::model_into` (no
-/// allocation per state); the library's structure-of-arrays batch (`CylinderModes::model_batch`, same inputs and
-/// the same output layout) replaces this body with one call.
+/// The library's batch entry point for the flat cylinder ([`CylinderModes::model_batch`]: SIMD lanes, the same
+/// numbers as the one-state path to 1e-13): every state of the four slices into `out`, or the index of the first
+/// state the library refuses with its error.
 fn cylinder_batch_into(
     modes: &CylinderModes,
     [radius, depth, accel, density]: [&[f64]; 4],
     out: &mut BatchOut,
 ) -> Result<(), (usize, InputError)> {
-    let states = radius.len();
-    let mut model = modes
-        .model(CylinderState {
-            radius_m: 1.0,
-            depth_m: 1.0,
-            accel_m_s2: 1.0,
-            density_kg_m3: 1.0,
-        })
-        .map_err(|e| (0, e))?;
-    for i in 0..states {
-        let state = CylinderState {
-            radius_m: radius[i],
-            depth_m: depth[i],
-            accel_m_s2: accel[i],
-            density_kg_m3: density[i],
-        };
-        modes.model_into(state, &mut model).map_err(|e| (i, e))?;
-        store(&model, i, states, out);
-    }
-    Ok(())
-}
-
-fn store(model: &MechanicalModel, i: usize, states: usize, out: &mut BatchOut) {
-    for (k, mode) in model.modes.iter().enumerate() {
-        out.omega_rad_s[k * states + i] = mode.omega_rad_s;
-        out.mass_kg[k * states + i] = mode.mass_kg;
-        out.height_from_surface_m[k * states + i] = mode.height_from_surface_m;
-    }
-    out.fixed_mass_kg[i] = model.fixed_mass_kg;
-    out.fixed_height_memo_from_surface_m[i] = model.fixed_height_memo_from_surface_m;
-    out.fixed_inertia_kg_m2[i] = model.fixed_inertia_kg_m2;
+    let batch = CylinderBatch {
+        radius_m: radius,
+        depth_m: depth,
+        accel_m_s2: accel,
+        density_kg_m3: density,
+    };
+    let out = CylinderBatchOut {
+        omega_rad_s: &mut out.omega_rad_s,
+        mass_kg: &mut out.mass_kg,
+        height_from_surface_m: &mut out.height_from_surface_m,
+        fixed_mass_kg: &mut out.fixed_mass_kg,
+        fixed_height_memo_from_surface_m: &mut out.fixed_height_memo_from_surface_m,
+        fixed_inertia_kg_m2: &mut out.fixed_inertia_kg_m2,
+    };
+    modes.model_batch(batch, out).map_err(|error| match error {
+        BatchError::Element { index, source } => (index, source),
+        // The caller checked the lengths and sized the outputs, so only a length error is left.
+        _ => (
+            0,
+            InputError::new("batch", radius.len() as f64, "slice lengths differ"),
+        ),
+    })
 }
 
 /// The flat cylinder's N-mode model for every state of four equal-length float64 arrays (TM 33-306 Eqs. 22-26):
