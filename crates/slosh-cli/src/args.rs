@@ -18,8 +18,8 @@ pub struct Cli {
 pub enum Command {
     /// The equivalent mechanical model of a flat-bottomed cylindrical tank (TM 33-306 Eqs. 22-26).
     Tank(TankArgs),
-    /// List the built-in fluids with their properties and sources.
-    Fluids,
+    /// List the built-in fluids with their properties and the source of each value.
+    Fluids(ListArgs),
     /// Fly a mission: every tank's slosh model through every maneuver (TM 33-306 §II.E-F).
     ///
     /// Writes timeline.csv, timeline.json, summary.json, report.html and plots/ (SVG and PNG) into --out, all or
@@ -27,7 +27,7 @@ pub enum Command {
     /// --preset it flies the preset voyager-1973.
     Fly(FlyArgs),
     /// List the built-in missions (for `slosh fly --preset NAME`).
-    Presets,
+    Presets(ListArgs),
     /// Force and moment transfer functions of the fluid and of the N-mode model, Bode data, state space
     /// (TM 33-306 Eqs. ).
     Tf(TfArgs),
@@ -35,18 +35,18 @@ pub enum Command {
     Response(ResponseArgs),
     /// The model pitched about a point on the tank axis: inertias about the pivot, static tilt gains, force and
     /// moment per radian of pitch, and the state space with inputs lateral acceleration, pitch acceleration and
-    /// pitch angle (issue #6; SP-106 §6.2, Dodge 2000 ch. 3).
+    /// pitch angle (SP-106 §6.2, Dodge 2000 ch. 3).
     Pitch(PitchArgs),
     /// The equivalent mechanical model of any axisymmetric tank (sphere, capsule, dished ends, cone, or a contour
     /// file) by the numerical solver, for one fill or a sweep of fills, with an error estimate on every number.
     Shape(ShapeArgs),
     /// One mission flown with two tank models, side by side: by default the memo's equivalent cylinder
-    /// (voyager-1973) against the true capsule tank (voyager-1973-true-capsule), issue #5.
+    /// (voyager-1973) against the true capsule tank (voyager-1973-true-capsule).
     ///
     /// Writes compare.csv, summary.json and plots/ (ω₁, m₁ and d₁ per maneuver, SVG and PNG) into --out.
     Compare(CompareArgs),
     /// Closed-loop stability over a mission: the pitch plane of the thrusting vehicle with every tank's slosh modes,
-    /// a gimballed engine and the mission file's [autopilot], frozen at each output time (issue #7).
+    /// a gimballed engine and the mission file's [autopilot], frozen at each output time.
     ///
     /// Writes stability.csv, poles.csv, stability.json, report.html and plots/ (SVG and PNG) into --out, all or
     /// nothing. With no mission file and no --preset it analyses the preset voyager-1973.
@@ -54,6 +54,14 @@ pub enum Command {
     /// Parameters for other tools, from a flown mission.
     #[command(subcommand)]
     Export(ExportCommand),
+}
+
+/// Options of the listings (`slosh fluids`, `slosh presets`).
+#[derive(Debug, Args)]
+pub struct ListArgs {
+    /// Print JSON (an array, SI, the unit in every key) instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Args)]
@@ -73,6 +81,9 @@ pub struct StabilityArgs {
     /// Output time step, with a unit (e.g. 1s). The end of every burn is analysed as well.
     #[arg(long, default_value = "1s", allow_hyphen_values = true)]
     pub step: String,
+    /// Print each burn's worst case (points unstable, margins, slosh damping) as JSON on stdout instead of the text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -123,13 +134,16 @@ pub struct CompareArgs {
     /// Output time step, with a unit (e.g. 1s).
     #[arg(long, default_value = "1s", allow_hyphen_values = true)]
     pub step: String,
+    /// Print summary.json on stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Args)]
 pub struct ShapeArgs {
-    /// Tank kind: sphere, capsule, cylinder, frustum (cone: --top-diameter 0 or --diameter 0), contour.
+    /// Tank kind: sphere, capsule, cylinder, frustum, cone (a frustum with --top-diameter 0), contour.
     #[arg(long)]
-    pub tank: String,
+    pub kind: String,
     /// Diameter (sphere, capsule, cylinder; the bottom diameter of a frustum), e.g. 51in.
     #[arg(long, allow_hyphen_values = true)]
     pub diameter: Option<String>,
@@ -145,22 +159,26 @@ pub struct ShapeArgs {
     /// Top end of a cylinder, as --bottom.
     #[arg(long, default_value = "flat")]
     pub top: String,
-    /// Contour file for --tank contour: CSV lines `z_m,r_m` (metres, z non-decreasing; a header line is skipped).
+    /// Contour file for --kind contour: CSV lines `z_m,r_m` (metres, z non-decreasing; a header line is skipped).
     #[arg(long)]
     pub contour: Option<std::path::PathBuf>,
 
-    /// Free-surface height above the lowest point of the tank. Give one of --fill-height, --liquid-mass,
-    /// --liquid-volume, --sweep.
-    #[arg(long, group = "fill", required_unless_present_any = ["liquid_mass", "liquid_volume", "sweep"], allow_hyphen_values = true)]
+    /// The fill as a share of the tank's volume: a fraction (0.4) or a percentage (40%). Give one of --fill,
+    /// --fill-height, --liquid-mass, --liquid-volume, --sweep.
+    #[arg(long, group = "fill_by", required_unless_present_any = ["fill_height", "liquid_mass", "liquid_volume", "sweep"], allow_hyphen_values = true)]
+    pub fill: Option<String>,
+    /// Free-surface height above the lowest point of the tank: a length (0.5m) or a percentage of the tank's
+    /// height (40%).
+    #[arg(long, group = "fill_by", allow_hyphen_values = true)]
     pub fill_height: Option<String>,
     /// Liquid mass in the tank (e.g. 900kg).
-    #[arg(long, group = "fill", allow_hyphen_values = true)]
+    #[arg(long, group = "fill_by", allow_hyphen_values = true)]
     pub liquid_mass: Option<String>,
     /// Liquid volume in the tank (e.g. 0.5m3).
-    #[arg(long, group = "fill", allow_hyphen_values = true)]
+    #[arg(long, group = "fill_by", allow_hyphen_values = true)]
     pub liquid_volume: Option<String>,
     /// A sweep of this many fills, evenly in height from 2 % to 98 % of the tank.
-    #[arg(long, group = "fill")]
+    #[arg(long, group = "fill_by")]
     pub sweep: Option<usize>,
 
     /// Longitudinal (settling) acceleration magnitude (e.g. 0.0548g).
@@ -177,10 +195,15 @@ pub struct ShapeArgs {
     pub modes: usize,
     #[command(flatten)]
     pub damping: DampingArgs,
-    /// Print JSON (one object per fill, in an array for a sweep) instead of the table.
-    #[arg(long)]
+    /// Print JSON instead of the table: the model schema (docs/model-schema.md) with its error estimate; for a
+    /// sweep, one entry per fill in `fills`.
+    #[arg(long, conflicts_with = "csv")]
     pub json: bool,
-    /// Also write the table as shape.csv into this directory (created if missing), and for a sweep the plots
+    /// Print CSV instead of the table: one row per fill, the model schema's columns, each estimated quantity
+    /// followed by its `_error` column.
+    #[arg(long)]
+    pub csv: bool,
+    /// Also write the CSV as shape.csv into this directory (created if missing), and for a sweep the plots
     /// plots/omega, plots/masses and plots/heights (SVG and PNG) against the fill height.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
@@ -210,6 +233,10 @@ pub struct FlyArgs {
     /// timeline.csv holds the same numbers.
     #[arg(long)]
     pub no_timeline_json: bool,
+    /// Print a JSON summary on stdout instead of the text: summary.json's content and, with an [autopilot], each
+    /// burn's closed-loop worst case (`closed_loop`).
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`
@@ -325,9 +352,10 @@ pub struct TfArgs {
     /// Relative accuracy to which the fluid's series is summed.
     #[arg(long, default_value = "1e-9")]
     pub tolerance: String,
-    /// Lowest and highest Bode frequency (default: 0.05 ω1 to 5 ω_N).
+    /// Lowest Bode frequency, with a unit (e.g. 0.1rad/s or 0.02Hz; default 0.05 ω1).
     #[arg(long, allow_hyphen_values = true)]
     pub freq_min: Option<String>,
+    /// Highest Bode frequency, with a unit (default 5 ω_N, N the number of modes).
     #[arg(long, allow_hyphen_values = true)]
     pub freq_max: Option<String>,
     /// Number of Bode frequencies, log-spaced.
@@ -419,6 +447,10 @@ pub struct ResponseArgs {
     /// Write response.csv and plots into this directory (otherwise the CSV goes to stdout).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
+    /// Print one JSON object on stdout instead of the CSV: the model (docs/model-schema.md), the warnings and every
+    /// sample (`t_s`, `accel_m_s2`, `force_n`, `moment_n_m`, `displacements_m`, `wall_wave_m`).
+    #[arg(long)]
+    pub json: bool,
     /// Units of the plots: si, or english (lbf, lbf·ft, ft). Data files are SI.
     #[arg(long, default_value = "si")]
     pub units: String,

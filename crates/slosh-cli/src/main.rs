@@ -20,9 +20,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Tank(args) => tank::run(&args),
-        Command::Fluids => tank::list_fluids(),
+        Command::Fluids(args) => tank::list_fluids(&args),
         Command::Fly(args) => fly::run(&args),
-        Command::Presets => fly::list_presets(),
+        Command::Presets(args) => fly::list_presets(&args),
         Command::Tf(args) => tf::run(&args),
         Command::Response(args) => response::run(&args),
         Command::Pitch(args) => pitch::run(&args),

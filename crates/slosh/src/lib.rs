@@ -37,6 +37,7 @@ pub mod mission;
 pub mod model;
 pub mod numeric;
 pub mod regime;
+pub mod schema;
 pub mod transfer;
 pub mod units;
 

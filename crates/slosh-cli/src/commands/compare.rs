@@ -1,8 +1,8 @@
-//! `slosh compare`: one mission flown with two tank models, side by side (issue #5 item 5). By default the memo's
+//! `slosh compare`: one mission flown with two tank models, side by side. By default the memo's
 //! equivalent cylinder (`voyager-1973`) against the true capsule tank (`voyager-1973-true-capsule`).
 //!
-//! Writes into `--out`: `compare.csv` (per maneuver, output time and tank: ω₁, m₁, d₁ from the free surface and d₁
-//! above the tank's lowest point, `_base` and `_other`), `summary.json` (per maneuver and tank the largest
+//! Writes into `--out`: `compare.csv` (per maneuver, output time and tank: the fill height, ω₁, m₁, d₁ from the free
+//! surface and d₁ above the tank's lowest point, in the model schema's names with `_base` and `_other`), `summary.json` (per maneuver and tank the largest
 //! differences, and each flight's true-shape table bounds), and `plots/NN-MANEUVER-{omega-1,mass-1,height-1}.svg`
 //! and `.png` (first tank of each role, base solid, other dashed).
 
@@ -70,12 +70,17 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     slosh::mission::compare::write_csv(&base, &rows, &mut csv)?;
     csv.flush()?;
     let json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::from)?;
-    fs::write(args.out.join("summary.json"), json + "\n")?;
+    fs::write(args.out.join("summary.json"), format!("{json}\n"))?;
     for (stem, figure) in figures(&base, &rows, &args.base, &args.other) {
         write_svg_and_png(&figure, &args.out.join("plots").join(format!("{stem}.svg")))
             .map_err(CliError::Plot)?;
     }
     let mut out = std::io::stdout().lock();
+    if args.json {
+        out.write_all(json.as_bytes())?;
+        writeln!(out)?;
+        return Ok(());
+    }
     writeln!(
         out,
         "{} against {}: largest differences (other - base) per maneuver and tank, written to {}",
@@ -96,7 +101,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             s.tank,
             s.omega_1_relative_signed,
             s.mass_1_fraction_signed,
-            s.height_1_signed_m
+            s.height_1_from_surface_signed_m
         )?;
     }
     Ok(())
@@ -128,7 +133,7 @@ fn figures(
         (
             "height-1",
             "d₁ from the free surface, positive up (m)",
-            |m| m.height_1_m,
+            |m| m.height_1_from_surface_m,
         ),
     ];
     let mut out = Vec::new();

@@ -1,4 +1,4 @@
-//! `slosh pitch`: the mechanical model pitched about a point on the tank axis (issue #6 item 3): inertias, static
+//! `slosh pitch`: the mechanical model pitched about a point on the tank axis: inertias, static
 //! tilt gains, Bode data per radian of pitch and the three-input state space (library: transfer/pitch.rs).
 
 use std::io::Write;
@@ -15,15 +15,14 @@ use slosh::units::Dimension;
 use crate::args::{FieldKind, FixedHeightKind, PitchArgs};
 use crate::input::tank::resolve_model;
 use crate::input::{CliError, dimensionless, quantity};
+use crate::output::number::sig;
+use slosh::schema::ModelRecord;
 
 #[derive(Debug, Serialize)]
 struct PitchReport {
     tank_radius_m: f64,
-    depth_m: f64,
-    accel_m_s2: f64,
-    liquid_mass_kg: f64,
-    fixed_mass_kg: f64,
-    fixed_inertia_kg_m2: f64,
+    /// The model in the one schema (docs/model-schema.md).
+    model: ModelRecord,
     pivot_above_bottom_m: f64,
     pivot_from_surface_m: f64,
     fixed_height_from_surface_m: f64,
@@ -104,11 +103,7 @@ pub fn run(args: &PitchArgs) -> Result<(), CliError> {
     let zero = Complex64::new(0.0, 0.0);
     let report = PitchReport {
         tank_radius_m: tank.state.radius_m,
-        depth_m: tank.state.depth_m,
-        accel_m_s2: model.accel_m_s2,
-        liquid_mass_kg: model.liquid_mass_kg,
-        fixed_mass_kg: model.fixed_mass_kg,
-        fixed_inertia_kg_m2: model.fixed_inertia_kg_m2,
+        model: ModelRecord::new(&model),
         pivot_above_bottom_m,
         pivot_from_surface_m,
         fixed_height_from_surface_m: pitching.fixed_height_from_surface_m(&model),
@@ -149,7 +144,7 @@ fn print_summary(out: &mut impl Write, r: &PitchReport, true_shape: bool) -> std
     };
     writeln!(
         out,
-        "Pitching about a point on the axis, {} (transfer/pitch.rs)",
+        "Pitching about a point on the axis, {}",
         if true_shape {
             "true-shape tank (numerical solver; radius at the free surface)"
         } else {
@@ -158,28 +153,36 @@ fn print_summary(out: &mut impl Write, r: &PitchReport, true_shape: bool) -> std
     )?;
     writeln!(
         out,
-        "  radius {:.4} m   depth {:.4} m   accel {:.5} m/s2   liquid mass {:.3} kg",
-        r.tank_radius_m, r.depth_m, r.accel_m_s2, r.liquid_mass_kg
+        "  radius {} m   depth {} m   accel {} m/s2   liquid mass {} kg",
+        sig(r.tank_radius_m, 5),
+        sig(r.model.fill_height_m, 5),
+        sig(r.model.accel_m_s2, 5),
+        sig(r.model.liquid_mass_kg, 7)
     )?;
     writeln!(
         out,
-        "  pivot {:.4} m above the bottom ({:.4} m from the free surface)   settling field {field}",
-        r.pivot_above_bottom_m, r.pivot_from_surface_m
+        "  pivot {} m above the bottom ({} m from the free surface)   settling field {field}",
+        sig(r.pivot_above_bottom_m, 5),
+        sig(r.pivot_from_surface_m, 5)
     )?;
     writeln!(
         out,
-        "  fixed mass {:.3} kg at {:.4} m from the surface ({height})   I0 (own, about l0) {:.6e} kg m^2",
-        r.fixed_mass_kg, r.fixed_height_from_surface_m, r.fixed_inertia_kg_m2
+        "  fixed mass {} kg at {} m from the surface ({height})   I0 (own, about l0) {} kg m^2",
+        sig(r.model.fixed_mass_kg, 7),
+        sig(r.fixed_height_from_surface_m, 5),
+        sig(r.model.fixed_inertia_kg_m2, 7)
     )?;
     writeln!(
         out,
-        "  inertia about the pivot: springs locked {:.6e} kg m^2, high frequency (I0 + m0 l0^2) {:.6e} kg m^2",
-        r.inertia_about_pivot.frozen_kg_m2, r.inertia_about_pivot.high_frequency_kg_m2
+        "  inertia about the pivot: springs locked {} kg m^2, high frequency (I0 + m0 l0^2) {} kg m^2",
+        sig(r.inertia_about_pivot.frozen_kg_m2, 7),
+        sig(r.inertia_about_pivot.high_frequency_kg_m2, 7)
     )?;
     writeln!(
         out,
-        "  static tilt: F/theta {:.6e} N/rad   M/theta about the pivot {:.6e} N m/rad",
-        r.static_force_per_rad_n, r.static_moment_per_rad_n_m
+        "  static tilt: F/theta {} N/rad   M/theta about the pivot {} N m/rad",
+        sig(r.static_force_per_rad_n, 7),
+        sig(r.static_moment_per_rad_n_m, 7)
     )?;
     writeln!(
         out,

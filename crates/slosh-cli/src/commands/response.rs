@@ -14,8 +14,10 @@ use crate::commands::tf::plots::response_figures;
 use crate::input::tank::resolve_model;
 use crate::input::{CliError, dimensionless, positive, quantity};
 use crate::output::display_units::UnitSystem;
+use crate::output::number::sig;
 use crate::output::outdir;
 use crate::plot;
+use slosh::schema::ModelRecord;
 
 pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
     let (tank, model) = resolve_model(&args.tank, &args.point)?;
@@ -51,11 +53,11 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
             band,
         );
         eprintln_summary(&format!(
-            "steady wall wave {:.4e} m = {:.4} of the radius; nearest mode {} at {:.1}% detuning",
-            check.steady_wall_wave_m,
-            check.steady_wall_wave_over_radius,
+            "steady wall wave {} m = {} of the radius; nearest mode {} at {} % detuning",
+            sig(check.steady_wall_wave_m, 5),
+            sig(check.steady_wall_wave_over_radius, 4),
             check.nearest_mode,
-            100.0 * check.relative_detuning
+            sig(100.0 * check.relative_detuning, 3)
         ));
         warnings.extend(check.warnings);
     }
@@ -65,8 +67,9 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
         .fold(0.0, f64::max);
     if peak / tank.state.radius_m > slosh::transfer::response::LINEAR_WAVE_LIMIT {
         warnings.push(format!(
-            "the wall wave reaches {peak:.4e} m, {:.3} of the tank radius: outside the linear range",
-            peak / tank.state.radius_m
+            "the wall wave reaches {} m, {} of the tank radius: outside the linear range",
+            sig(peak, 5),
+            sig(peak / tank.state.radius_m, 3)
         ));
     }
     let csv = to_csv(&samples, model.modes.len());
@@ -87,7 +90,24 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
                 samples.len()
             ));
         }
-        None => std::io::stdout().lock().write_all(csv.as_bytes())?,
+        None if !args.json => std::io::stdout().lock().write_all(csv.as_bytes())?,
+        None => {}
+    }
+    if args.json {
+        #[derive(serde::Serialize)]
+        struct ResponseJson<'a> {
+            model: ModelRecord,
+            warnings: &'a [String],
+            samples: &'a [ResponseSample],
+        }
+        let mut out = std::io::stdout().lock();
+        let record = ResponseJson {
+            model: ModelRecord::new(&model),
+            warnings: &warnings,
+            samples: &samples,
+        };
+        serde_json::to_writer_pretty(&mut out, &record).map_err(std::io::Error::from)?;
+        writeln!(out)?;
     }
     for warning in warnings {
         eprintln_summary(&format!("warning: {warning}"));

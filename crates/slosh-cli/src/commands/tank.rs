@@ -4,20 +4,21 @@ use std::io::Write;
 
 use serde::Serialize;
 use slosh::analytic::{CylinderModes, FamilyMode, family_frequencies};
-use slosh::export::ModelRecord;
 use slosh::fluid::{Fluid, builtin_fluids};
 use slosh::regime::{Regime, bond_number};
+use slosh::schema::{self, ModelRecord};
 
-use crate::args::TankArgs;
+use crate::args::{ListArgs, TankArgs};
 use crate::input::CliError;
 use crate::input::tank::{ResolvedTank, apply_damping, resolve};
+use crate::output::number::sig;
+use crate::output::table;
 use slosh::capillary::frequency_ratio;
 
-/// What `slosh tank --json` prints. The schema is documented in README.md ("`slosh tank --json`").
+/// What `slosh tank --json` prints: the model in the one schema (docs/model-schema.md) and the tank's inputs.
 #[derive(Debug, Serialize)]
 struct TankReport {
     inputs: Inputs,
-    #[serde(flatten)]
     model: ModelRecord,
     depth_over_radius: f64,
     bond_number: f64,
@@ -45,24 +46,16 @@ struct Family {
     modes: Vec<FamilyMode>,
 }
 
+/// The model's conventions and the moments' reference point.
 #[derive(Debug, Serialize)]
 struct Conventions {
-    height_m: &'static str,
-    height_above_bottom_m: &'static str,
-    height_above_cg_m: &'static str,
-    fixed_height_m: &'static str,
-    fixed_height_cg_preserving_m: &'static str,
-    fixed_inertia_kg_m2: &'static str,
+    #[serde(flatten)]
+    model: schema::Conventions,
     moment_reference: &'static str,
 }
 
 const CONVENTIONS: Conventions = Conventions {
-    height_m: "from the undisturbed free surface, positive up towards the free surface (TM 33-306 Fig. A-3); masses sit at negative heights",
-    height_above_bottom_m: "from the flat tank bottom, positive up",
-    height_above_cg_m: "from the liquid centre of mass, positive up (SP-106 / Dodge convention)",
-    fixed_height_m: "memo Eq. (26): makes the N-mode moment transfer function equal the fluid series truncated at N",
-    fixed_height_cg_preserving_m: "keeps the model's centre of mass at the liquid's (SP-106 / Dodge l0); equals Eq. (26) as N grows",
-    fixed_inertia_kg_m2: "I0 = I - sum m_n l_n^2 - m0 l0^2, the fixed mass's own inertia about its point l0, I the liquid's frozen-surface (Stokes-Zhukovsky) pitch inertia, l0 the CG-preserving height",
+    model: schema::CONVENTIONS,
     moment_reference: "moments about the centre of the undisturbed free surface (TM 33-306 Fig. A-3)",
 };
 
@@ -130,11 +123,11 @@ fn build(args: &TankArgs) -> Result<TankReport, CliError> {
     warnings.extend(damping_warnings);
     for (name, height) in [
         (
-            "fixed_height_m (Eq. 26)",
-            record.fixed_height_above_bottom_m,
+            "the fixed-mass height of memo Eq. (26)",
+            record.fixed_height_memo_above_bottom_m,
         ),
         (
-            "fixed_height_cg_preserving_m",
+            "the CG-preserving fixed-mass height",
             record.fixed_height_cg_preserving_above_bottom_m,
         ),
     ] {
@@ -175,71 +168,31 @@ fn print_table(out: &mut impl Write, report: &TankReport) -> std::io::Result<()>
     )?;
     writeln!(
         out,
-        "  radius {:.4} m   depth {:.4} m (h/a {:.4})   accel {:.5} m/s2 ({:.5} g)",
-        inputs.tank_radius_m,
-        inputs.depth_m,
-        report.depth_over_radius,
-        inputs.accel_m_s2,
-        inputs.accel_m_s2 / slosh::units::STANDARD_GRAVITY_M_S2
+        "  radius {} m   depth {} m (h/a {})   accel {} m/s2 ({} g)",
+        sig(inputs.tank_radius_m, 5),
+        sig(inputs.depth_m, 5),
+        sig(report.depth_over_radius, 5),
+        sig(inputs.accel_m_s2, 5),
+        sig(inputs.accel_m_s2 / slosh::units::STANDARD_GRAVITY_M_S2, 5)
     )?;
     writeln!(
         out,
-        "  fluid {} ({:.2} kg/m3, {:.4} N/m)   liquid mass {:.3} kg   Bond number {:.3e} ({})",
+        "  fluid {} ({} kg/m3, {} N/m)   liquid mass {} kg   Bond number {} ({})",
         inputs.fluid.name,
-        inputs.fluid.density_kg_m3,
-        inputs.fluid.surface_tension_n_m,
-        model.total_mass_kg,
-        report.bond_number,
+        sig(inputs.fluid.density_kg_m3, 6),
+        sig(inputs.fluid.surface_tension_n_m, 4),
+        sig(model.liquid_mass_kg, 7),
+        sig(report.bond_number, 4),
         report.regime.label()
     )?;
     writeln!(out)?;
-    writeln!(
-        out,
-        "Heights in metres, positive up: 'surface' from the undisturbed free surface (memo), 'bottom' above"
-    )?;
-    writeln!(
-        out,
-        "the tank bottom, 'cg' above the liquid centre of mass (SP-106 / Dodge)."
-    )?;
+    table::heights_note(out, "the tank bottom")?;
+    writeln!(out)?;
+    table::modes(out, model)?;
     writeln!(out)?;
     writeln!(
         out,
-        "{:>4} {:>10} {:>11} {:>9} {:>12} {:>9} {:>10} {:>10} {:>10} {:>12} {:>10} {:>12}",
-        "n",
-        "xi",
-        "omega rad/s",
-        "freq Hz",
-        "mass kg",
-        "mass/m",
-        "h surface",
-        "h bottom",
-        "h cg",
-        "k N/m",
-        "pend L m",
-        "hinge bottom"
-    )?;
-    for mode in &model.modes {
-        writeln!(
-            out,
-            "{:>4} {:>10.6} {:>11.5} {:>9.5} {:>12.4} {:>9.5} {:>10.5} {:>10.5} {:>10.5} {:>12.4} {:>10.5} {:>12.5}",
-            mode.n,
-            mode.xi.unwrap_or(f64::NAN),
-            mode.omega_rad_s,
-            mode.freq_hz,
-            mode.mass_kg,
-            mode.mass_fraction,
-            mode.height_m,
-            mode.height_above_bottom_m,
-            mode.height_above_cg_m,
-            mode.spring_n_m,
-            mode.pendulum_length_m,
-            mode.hinge_height_above_bottom_m
-        )?;
-    }
-    writeln!(out)?;
-    writeln!(
-        out,
-        "{:>4} {:>14} {:>17} {:>12} {:>12} {:>12}",
+        "{:>4} {:>14} {:>17} {:>10} {:>10} {:>10}",
         "n", "omega g rad/s", "omega cap-g rad/s", "zeta", "log decr", "c N s/m"
     )?;
     for (mode, cap) in model
@@ -249,39 +202,18 @@ fn print_table(out: &mut impl Write, report: &TankReport) -> std::io::Result<()>
     {
         writeln!(
             out,
-            "{:>4} {:>14.5} {:>17.5} {:>12.4e} {:>12.4e} {:>12.4e}",
+            "{:>4} {:>14} {:>17} {:>10} {:>10} {:>10}",
             mode.n,
-            mode.omega_rad_s,
-            cap,
-            mode.damping_ratio,
-            mode.log_decrement,
-            mode.damper_n_s_m
+            sig(mode.omega_rad_s, 6),
+            sig(*cap, 6),
+            sig(mode.damping_ratio, 4),
+            sig(mode.log_decrement, 4),
+            sig(mode.damper_n_s_m, 4)
         )?;
     }
-    writeln!(out, "damping: {}", describe_damping(&model.damping))?;
+    writeln!(out, "damping: {}", model.damping.describe())?;
     writeln!(out)?;
-    writeln!(
-        out,
-        "fixed mass {:.4} kg ({:.5} of m); slosh mass {:.4} kg",
-        model.fixed_mass_kg, model.fixed_mass_fraction, model.slosh_mass_kg
-    )?;
-    writeln!(
-        out,
-        "fixed height, memo Eq. (26):        surface {:>10.5}  bottom {:>10.5}  cg {:>10.5}",
-        model.fixed_height_m, model.fixed_height_above_bottom_m, model.fixed_height_above_cg_m
-    )?;
-    writeln!(
-        out,
-        "fixed height, CG-preserving (l0):   surface {:>10.5}  bottom {:>10.5}  cg {:>10.5}",
-        model.fixed_height_cg_preserving_m,
-        model.fixed_height_cg_preserving_above_bottom_m,
-        model.fixed_height_cg_preserving_above_cg_m
-    )?;
-    writeln!(
-        out,
-        "fixed-mass pitch inertia I0 (about its own point l0): {:.6e} kg m^2",
-        model.fixed_inertia_kg_m2
-    )?;
+    table::fixed_mass(out, model)?;
     for family in &report.families {
         writeln!(out)?;
         writeln!(
@@ -292,8 +224,11 @@ fn print_table(out: &mut impl Write, report: &TankReport) -> std::io::Result<()>
         for mode in &family.modes {
             writeln!(
                 out,
-                "{:>4} xi {:>12.6}  omega {:>10.5} rad/s  {:>9.5} Hz",
-                mode.n, mode.xi, mode.omega_rad_s, mode.freq_hz
+                "{:>4} xi {:>10}  omega {:>10} rad/s  {:>10} Hz",
+                mode.n,
+                sig(mode.xi, 7),
+                sig(mode.omega_rad_s, 6),
+                sig(mode.freq_hz, 6)
             )?;
         }
     }
@@ -303,13 +238,14 @@ fn print_table(out: &mut impl Write, report: &TankReport) -> std::io::Result<()>
     Ok(())
 }
 
-fn describe_damping(source: &slosh::model::DampingSource) -> String {
-    source.describe()
-}
-
-/// `slosh fluids`: the built-in table.
-pub fn list_fluids() -> Result<(), CliError> {
+/// `slosh fluids`: the built-in table, or its entries as JSON.
+pub fn list_fluids(args: &ListArgs) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();
+    if args.json {
+        serde_json::to_writer_pretty(&mut out, builtin_fluids()).map_err(std::io::Error::from)?;
+        writeln!(out)?;
+        return Ok(());
+    }
     writeln!(
         out,
         "{:<16} {:>8} {:>12} {:>10} {:>14}  description; source",
@@ -318,12 +254,12 @@ pub fn list_fluids() -> Result<(), CliError> {
     for entry in builtin_fluids() {
         writeln!(
             out,
-            "{:<16} {:>8.2} {:>12.3} {:>10.5} {:>14.4e}  {}; {}",
+            "{:<16} {:>8} {:>12} {:>10} {:>14}  {}; {}",
             entry.name,
-            entry.temperature_k,
-            entry.density_kg_m3,
-            entry.surface_tension_n_m,
-            entry.kinematic_viscosity_m2_s,
+            sig(entry.temperature_k, 5),
+            sig(entry.density_kg_m3, 6),
+            sig(entry.surface_tension_n_m, 4),
+            sig(entry.kinematic_viscosity_m2_s, 4),
             entry.description,
             entry.source
         )?;

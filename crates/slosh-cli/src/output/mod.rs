@@ -9,8 +9,10 @@
 //! Dropping a [`Staged`] without committing removes the staging directory, so an error return (`?`) cleans up.
 
 pub mod display_units;
+pub mod number;
 pub mod outdir;
 pub mod progress;
+pub mod table;
 
 use std::fs;
 use std::path::{Component, Path, PathBuf};

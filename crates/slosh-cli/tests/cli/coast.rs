@@ -184,7 +184,7 @@ fn tf_at_a_mission_point_uses_the_tanks_damping_and_refuses_outside_points() {
     assert_eq!(fly.status.code(), Some(0));
     let csv = std::fs::read_to_string(dir.join("f/timeline.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    let zeta_col = header.iter().position(|c| *c == "zeta_1").unwrap();
+    let zeta_col = header.iter().position(|c| *c == "damping_ratio_1").unwrap();
     let row = csv
         .lines()
         .find(|l| l.starts_with("burn,50.0,") && l.contains(",fuel,"))

@@ -1,4 +1,4 @@
-//! `slosh compare` (issue #5 item 5) and true-shape mission files through the real binary: bad input exits 2 with
+//! `slosh compare` and true-shape mission files through the real binary: bad input exits 2 with
 //! one line, never 101.
 
 use super::common::*;
@@ -16,7 +16,8 @@ fn cylinder_against_capsule_writes_csv_summary_and_plots() {
     );
     let csv = std::fs::read_to_string(out_dir.join("compare.csv")).unwrap();
     assert!(csv.starts_with(
-        "maneuver,t_s,tank,role,liquid_mass_kg,accel_m_s2,depth_base_m,depth_other_m,"
+        "maneuver,t_s,tank,role,liquid_mass_kg,accel_m_s2,fill_height_m_base,fill_height_m_other,\
+         omega_1_rad_s_base,omega_1_rad_s_other,mass_1_kg_base,mass_1_kg_other,height_1_from_surface_m_base,"
     ));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap())

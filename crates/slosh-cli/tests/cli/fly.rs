@@ -136,24 +136,22 @@ fn default_run_flies_voyager_1973_into_slosh_out() {
             "tank",
             "role",
             "liquid_mass_kg",
-            "depth_m",
+            "fill_height_m",
             "bond_number"
         ]
     );
+    // The model's columns are the schema's (docs/model-schema.md; tests/cli/schema.rs checks the whole list).
     assert_eq!(
         &header[11..15],
         [
+            "liquid_cg_from_surface_m",
+            "liquid_cg_above_bottom_m",
             "omega_1_rad_s",
-            "mass_1_kg",
-            "height_1_m",
-            "height_1_above_bottom_m"
+            "freq_1_hz"
         ]
     );
-    assert_eq!(header.len(), 11 + 3 * 4 + 5 + 3 * 2 + 2);
-    assert_eq!(header[11 + 12 + 3], "fixed_height_cg_preserving_m");
-    assert_eq!(header[11 + 12 + 4], "fixed_inertia_kg_m2");
-    assert_eq!(&header[28..30], ["zeta_1", "damper_1_n_s_m"]);
-    assert_eq!(&header[34..], ["status", "reason"]);
+    assert_eq!(header.len(), 11 + 2 + 3 * 16 + 10 + 2);
+    assert_eq!(&header[header.len() - 2..], ["status", "reason"]);
     let rows: Vec<&str> = csv.lines().skip(1).collect();
     assert!(
         rows.iter()

@@ -10,6 +10,7 @@ mod export;
 mod fly;
 mod pitch;
 mod report_browser;
+mod schema;
 mod shape;
 mod stability;
 mod tank;

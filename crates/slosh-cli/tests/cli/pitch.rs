@@ -47,7 +47,7 @@ fn json_reports_inertia_and_the_hydrostatic_tilt_moment() {
         String::from_utf8_lossy(&out.stderr)
     );
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
-    let m = json["liquid_mass_kg"].as_f64().unwrap();
+    let m = json["model"]["liquid_mass_kg"].as_f64().unwrap();
     let g = 9.80665;
     assert_eq!(json["pivot_from_surface_m"].as_f64(), Some(-3.0));
     let expected = m * g * (0.25 - 0.5 + 3.0);
@@ -56,7 +56,7 @@ fn json_reports_inertia_and_the_hydrostatic_tilt_moment() {
         (got - expected).abs() < 1e-9 * expected,
         "{got} vs {expected}"
     );
-    assert!(json["fixed_inertia_kg_m2"].as_f64().unwrap() > 0.0);
+    assert!(json["model"]["fixed_inertia_kg_m2"].as_f64().unwrap() > 0.0);
     assert_eq!(json["bode"].as_array().unwrap().len(), 5);
     assert_eq!(json["state_space"]["inputs"].as_array().unwrap().len(), 3);
 }

@@ -8,7 +8,7 @@ use serde_json::Value;
 fn half_full_sphere_json_has_the_model_and_its_errors() {
     let out = slosh(&[
         "shape",
-        "--tank",
+        "--kind",
         "sphere",
         "--diameter",
         "2m",
@@ -30,7 +30,12 @@ fn half_full_sphere_json_has_the_model_and_its_errors() {
     let omega = json["model"]["modes"][0]["omega_rad_s"].as_f64().unwrap();
     assert!((omega * omega - 1.5601571738).abs() < 1e-7);
     assert_eq!(json["model"]["producer"], "numeric_axisymmetric");
-    assert!(json["error"]["modes"][0]["omega_rad_s"].as_f64().unwrap() < 1e-8);
+    assert!(
+        json["model"]["error"]["modes"][0]["omega_rad_s"]
+            .as_f64()
+            .unwrap()
+            < 1e-8
+    );
 }
 
 #[test]
@@ -38,7 +43,7 @@ fn capsule_sweep_writes_csv_and_plots() {
     let dir = std::env::temp_dir().join(format!("slosh-shape-test-{}", std::process::id()));
     let out = slosh(&[
         "shape",
-        "--tank",
+        "--kind",
         "capsule",
         "--diameter",
         "51in",
@@ -63,8 +68,8 @@ fn capsule_sweep_writes_csv_and_plots() {
     );
     let csv = std::fs::read_to_string(dir.join("shape.csv")).unwrap();
     assert_eq!(csv.lines().count(), 7);
-    assert!(csv.starts_with("fill_height_m,fill_fraction,"));
-    // Issue #5 item 3: ω²R/g, m_n/m and the heights against the fill, SVG and PNG.
+    assert!(csv.starts_with("fill_fraction_by_volume,fill_fraction_by_height,"));
+    // ω²R/g, m_n/m and the heights against the fill, SVG and PNG.
     for (stem, label) in [("omega", "mode 1"), ("masses", "m1/m"), ("heights", "d1")] {
         let svg = std::fs::read_to_string(dir.join(format!("plots/{stem}.svg"))).unwrap();
         assert!(svg.contains("<svg") && svg.contains(label), "{stem}.svg");
@@ -82,7 +87,7 @@ fn bad_shape_input_exits_2_with_one_line() {
     let contour = contour.to_str().unwrap().to_string();
     let cases: Vec<Vec<&str>> = vec![
         vec![
-            "--tank",
+            "--kind",
             "blob",
             "--diameter",
             "1m",
@@ -90,7 +95,7 @@ fn bad_shape_input_exits_2_with_one_line() {
             "0.5m",
         ],
         vec![
-            "--tank",
+            "--kind",
             "sphere",
             "--diameter",
             "1m",
@@ -98,7 +103,7 @@ fn bad_shape_input_exits_2_with_one_line() {
             "3m",
         ],
         vec![
-            "--tank",
+            "--kind",
             "sphere",
             "--diameter",
             "-1m",
@@ -106,7 +111,7 @@ fn bad_shape_input_exits_2_with_one_line() {
             "0.2m",
         ],
         vec![
-            "--tank",
+            "--kind",
             "sphere",
             "--diameter",
             "1",
@@ -114,7 +119,7 @@ fn bad_shape_input_exits_2_with_one_line() {
             "0.2m",
         ],
         vec![
-            "--tank",
+            "--kind",
             "cylinder",
             "--diameter",
             "1m",
@@ -124,7 +129,7 @@ fn bad_shape_input_exits_2_with_one_line() {
             "0.1m",
         ],
         vec![
-            "--tank",
+            "--kind",
             "contour",
             "--contour",
             &contour,
@@ -132,14 +137,14 @@ fn bad_shape_input_exits_2_with_one_line() {
             "0.1m",
         ],
         vec![
-            "--tank",
+            "--kind",
             "sphere",
             "--diameter",
             "1m",
             "--liquid-volume",
             "9m3",
         ],
-        vec!["--tank", "sphere", "--diameter", "1m", "--sweep", "1"],
+        vec!["--kind", "sphere", "--diameter", "1m", "--sweep", "1"],
     ];
     for case in cases {
         let mut args = vec!["shape"];

@@ -45,22 +45,28 @@ fn json_has_the_documented_schema_and_the_memo_formulas() {
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
         "inputs",
-        "total_mass_kg",
+        "model",
         "bond_number",
         "regime",
-        "modes",
-        "fixed_mass_kg",
-        "fixed_height_m",
-        "fixed_height_above_bottom_m",
-        "fixed_height_above_cg_m",
-        "fixed_height_cg_preserving_m",
-        "fixed_inertia_kg_m2",
         "warnings",
         "conventions",
     ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
-    let modes = v["modes"].as_array().unwrap();
+    for key in [
+        "liquid_mass_kg",
+        "modes",
+        "fixed_mass_kg",
+        "fixed_height_memo_from_surface_m",
+        "fixed_height_memo_above_bottom_m",
+        "fixed_height_memo_above_cg_m",
+        "fixed_height_cg_preserving_from_surface_m",
+        "fixed_inertia_kg_m2",
+    ] {
+        assert!(v["model"].get(key).is_some(), "missing model.{key}");
+    }
+    assert!(v["model"]["error"].is_null());
+    let modes = v["model"]["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 3);
     for key in [
         "n",
@@ -68,7 +74,7 @@ fn json_has_the_documented_schema_and_the_memo_formulas() {
         "omega_rad_s",
         "freq_hz",
         "mass_kg",
-        "height_m",
+        "height_from_surface_m",
         "height_above_bottom_m",
         "height_above_cg_m",
         "spring_n_m",
@@ -86,7 +92,7 @@ fn json_has_the_documented_schema_and_the_memo_formulas() {
     assert!((omega * omega - g * xi / a * (xi * h / a).tanh()).abs() < 1e-12);
     assert!((a - 0.6477).abs() < 1e-12 && (h - 2.77 * 0.3048).abs() < 1e-12);
     // Heights in three conventions are one height: above bottom = memo + h; above cg = memo + h/2.
-    let d1 = modes[0]["height_m"].as_f64().unwrap();
+    let d1 = modes[0]["height_from_surface_m"].as_f64().unwrap();
     assert!((modes[0]["height_above_bottom_m"].as_f64().unwrap() - (d1 + h)).abs() < 1e-12);
     assert!((modes[0]["height_above_cg_m"].as_f64().unwrap() - (d1 + 0.5 * h)).abs() < 1e-12);
     assert_eq!(v["regime"], "gravity_dominated");
@@ -186,8 +192,8 @@ fn low_bond_number_is_flagged_and_refused() {
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["regime"], "surface_tension_may_matter");
     let bo = v["bond_number"].as_f64().unwrap();
-    let omega = v["modes"][0]["omega_rad_s"].as_f64().unwrap();
-    let xi = v["modes"][0]["xi"].as_f64().unwrap();
+    let omega = v["model"]["modes"][0]["omega_rad_s"].as_f64().unwrap();
+    let xi = v["model"]["modes"][0]["xi"].as_f64().unwrap();
     let cap = v["capillary_gravity_omega_rad_s"][0].as_f64().unwrap();
     assert!((cap / omega - (1.0 + xi * xi / bo).sqrt()).abs() < 1e-12);
 }

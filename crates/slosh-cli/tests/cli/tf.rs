@@ -155,11 +155,11 @@ fn tf_at_a_true_shape_mission_point() {
     );
     let v: Value = serde_json::from_slice(&output.stdout).unwrap();
     assert!(v["fluid_series"].is_null());
-    let depth = v["depth_m"].as_f64().unwrap();
-    let accel = v["accel_m_s2"].as_f64().unwrap();
+    let depth = v["model"]["fill_height_m"].as_f64().unwrap();
+    let accel = v["model"]["accel_m_s2"].as_f64().unwrap();
     let shape = slosh(&[
         "shape",
-        "--tank",
+        "--kind",
         "capsule",
         "--diameter",
         "51in",

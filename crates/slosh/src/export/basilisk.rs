@@ -48,6 +48,7 @@ use serde::Serialize;
 use crate::capillary::OutsideModel;
 use crate::mission::{Mission, MissionError, Timeline, TimelineRow};
 use crate::model::{MechanicalModel, SloshMode};
+use crate::schema::ModelRecord;
 
 /// The format's name and version, written in every file.
 pub const FORMAT: &str = "slosh-basilisk";
@@ -142,6 +143,9 @@ pub struct TankRecord {
     pub spherical_pendulums: Vec<SphericalPendulum>,
     /// Why the tank has no model at this time (only a dry tank is written so); `None` inside the model.
     pub outside_model: Option<String>,
+    /// The tank's model in the one schema ([`crate::schema`]; heights in the tank, not the body frame); null for a
+    /// dry tank.
+    pub model: Option<ModelRecord>,
 }
 
 /// Output times not written because a tank is outside the model there (a coast, Bo <= 10).
@@ -505,6 +509,7 @@ fn tank_record(
             lateral_pair: None,
             spherical_pendulums: Vec::new(),
             outside_model: row.outside().map(|why| why.reason()),
+            model: None,
         };
     };
     let at = |height_from_surface_m: f64| {
@@ -585,5 +590,6 @@ fn tank_record(
         lateral_pair,
         spherical_pendulums,
         outside_model: None,
+        model: Some(ModelRecord::new(model)),
     }
 }

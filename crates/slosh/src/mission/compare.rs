@@ -29,11 +29,11 @@ pub struct ComparisonRow {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FirstMode {
     /// Free-surface height above the tank's lowest point, m.
-    pub depth_m: f64,
+    pub fill_height_m: f64,
     pub omega_1_rad_s: f64,
     pub mass_1_kg: f64,
     /// From the undisturbed free surface, positive up.
-    pub height_1_m: f64,
+    pub height_1_from_surface_m: f64,
     /// Above the tank's lowest point.
     pub height_1_above_bottom_m: f64,
 }
@@ -50,18 +50,18 @@ pub struct ComparisonSummary {
     pub mass_1_fraction: f64,
     pub mass_1_fraction_signed: f64,
     /// max |Δd₁| from the free surface, m, and signed.
-    pub height_1_m: f64,
-    pub height_1_signed_m: f64,
+    pub height_1_from_surface_m: f64,
+    pub height_1_from_surface_signed_m: f64,
 }
 
 fn first_mode(row: &super::TimelineRow, model: &crate::model::MechanicalModel) -> FirstMode {
     let mode = model.modes.first();
     let d = mode.map_or(0.0, |m| m.height_from_surface_m);
     FirstMode {
-        depth_m: row.depth_m,
+        fill_height_m: row.depth_m,
         omega_1_rad_s: mode.map_or(0.0, |m| m.omega_rad_s),
         mass_1_kg: mode.map_or(0.0, |m| m.mass_kg),
-        height_1_m: d,
+        height_1_from_surface_m: d,
         height_1_above_bottom_m: model.fill_height_m + d,
     }
 }
@@ -127,8 +127,8 @@ pub fn summarize(mission: &Mission, rows: &[ComparisonRow]) -> Vec<ComparisonSum
                 omega_1_relative_signed: 0.0,
                 mass_1_fraction: 0.0,
                 mass_1_fraction_signed: 0.0,
-                height_1_m: 0.0,
-                height_1_signed_m: 0.0,
+                height_1_from_surface_m: 0.0,
+                height_1_from_surface_signed_m: 0.0,
             };
             let keep = |max: &mut f64, signed: &mut f64, value: f64| {
                 if value.abs() > *max {
@@ -151,9 +151,9 @@ pub fn summarize(mission: &Mission, rows: &[ComparisonRow]) -> Vec<ComparisonSum
                     (y.mass_1_kg - x.mass_1_kg) / r.liquid_mass_kg,
                 );
                 keep(
-                    &mut s.height_1_m,
-                    &mut s.height_1_signed_m,
-                    y.height_1_m - x.height_1_m,
+                    &mut s.height_1_from_surface_m,
+                    &mut s.height_1_from_surface_signed_m,
+                    y.height_1_from_surface_m - x.height_1_from_surface_m,
                 );
             }
             out.push(s);
@@ -164,12 +164,13 @@ pub fn summarize(mission: &Mission, rows: &[ComparisonRow]) -> Vec<ComparisonSum
 
 /// The comparison as CSV, SI, `_base` then `_other` per quantity.
 pub fn write_csv(mission: &Mission, rows: &[ComparisonRow], mut out: impl Write) -> io::Result<()> {
+    // The model schema's names (crate::schema), each as `<name>_base` and `<name>_other`.
     let quantities = [
-        ("depth", "m"),
-        ("omega_1", "rad_s"),
-        ("mass_1", "kg"),
-        ("height_1", "m"),
-        ("height_1_above_bottom", "m"),
+        crate::schema::STATE_COLUMNS[2].to_string(),
+        crate::schema::OMEGA.csv_name(1),
+        crate::schema::MASS.csv_name(1),
+        crate::schema::HEIGHT_FROM_SURFACE.csv_name(1),
+        crate::schema::HEIGHT_ABOVE_BOTTOM.csv_name(1),
     ];
     let mut header = vec![
         "maneuver",
@@ -182,9 +183,9 @@ pub fn write_csv(mission: &Mission, rows: &[ComparisonRow], mut out: impl Write)
     .into_iter()
     .map(String::from)
     .collect::<Vec<_>>();
-    for (stem, unit) in quantities {
-        header.push(format!("{stem}_base_{unit}"));
-        header.push(format!("{stem}_other_{unit}"));
+    for name in &quantities {
+        header.push(format!("{name}_base"));
+        header.push(format!("{name}_other"));
     }
     writeln!(out, "{}", header.join(","))?;
     let mut floats = ryu::Buffer::new();
@@ -200,10 +201,10 @@ pub fn write_csv(mission: &Mission, rows: &[ComparisonRow], mut out: impl Write)
         )?;
         let pair = |m: &FirstMode| {
             [
-                m.depth_m,
+                m.fill_height_m,
                 m.omega_1_rad_s,
                 m.mass_1_kg,
-                m.height_1_m,
+                m.height_1_from_surface_m,
                 m.height_1_above_bottom_m,
             ]
         };

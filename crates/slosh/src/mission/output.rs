@@ -1,20 +1,20 @@
 //! What a flight writes: the tidy CSV table and the serializable JSON views (the CLI serializes them).
 //!
-//! Columns and keys carry their unit. Heights named `*_m` are in the memo's convention, from the undisturbed free
-//! surface, positive up (TM 33-306 Fig. A-3, Eqs. 25–26), so slosh masses sit at negative heights; `*_above_bottom_m`
-//! are from the flat bottom of the equivalent cylinder, positive up.
+//! Columns and keys carry their unit. The model's columns and keys are the one schema of [`crate::schema`]: every
+//! height names its datum (`*_from_surface_m`, `*_above_bottom_m`, `*_above_cg_m`).
 
 use std::io::{self, Write};
 
 use serde::Serialize;
 
 use crate::capillary::OutsideModel;
-use crate::export::ModelRecord;
+use crate::schema::{self, ModelRecord};
 
 use super::config::{EndCondition, EquivalentCylinder, ManeuverKind, Mission, Role};
 use super::fly::{ManeuverSummary, Timeline};
 
-/// The fixed columns of `timeline.csv`, before the per-mode ones.
+/// The fixed columns of `timeline.csv`, before the model's ([`schema::csv_columns`]); the last three are the
+/// model's state ([`schema::STATE_COLUMNS`]), known outside the model too.
 pub const CSV_LEADING_COLUMNS: [&str; 11] = [
     "maneuver",
     "t_s",
@@ -24,34 +24,15 @@ pub const CSV_LEADING_COLUMNS: [&str; 11] = [
     "accel_m_s2",
     "tank",
     "role",
-    "liquid_mass_kg",
-    "depth_m",
+    schema::STATE_COLUMNS[0],
+    schema::STATE_COLUMNS[2],
     "bond_number",
-];
-
-/// The columns after the per-mode ones.
-pub const CSV_TRAILING_COLUMNS: [&str; 5] = [
-    "fixed_mass_kg",
-    "fixed_height_m",
-    "fixed_height_above_bottom_m",
-    "fixed_height_cg_preserving_m",
-    "fixed_inertia_kg_m2",
 ];
 
 /// The header of `timeline.csv` for N modes.
 pub fn csv_header(n_modes: usize) -> Vec<String> {
     let mut columns: Vec<String> = CSV_LEADING_COLUMNS.iter().map(|c| c.to_string()).collect();
-    for n in 1..=n_modes {
-        columns.push(format!("omega_{n}_rad_s"));
-        columns.push(format!("mass_{n}_kg"));
-        columns.push(format!("height_{n}_m"));
-        columns.push(format!("height_{n}_above_bottom_m"));
-    }
-    columns.extend(CSV_TRAILING_COLUMNS.iter().map(|c| c.to_string()));
-    for n in 1..=n_modes {
-        columns.push(format!("zeta_{n}"));
-        columns.push(format!("damper_{n}_n_s_m"));
-    }
+    columns.extend(schema::csv_columns(n_modes, false));
     columns.extend(CSV_STATUS_COLUMNS.iter().map(|c| c.to_string()));
     columns
 }
@@ -60,9 +41,9 @@ pub fn csv_header(n_modes: usize) -> Vec<String> {
 /// `outside_model` row leaves every model column (frequencies, masses, heights, ζ, dampers) empty.
 pub const CSV_STATUS_COLUMNS: [&str; 2] = ["status", "reason"];
 
-/// The number of model columns of N modes: per mode ω, m, h, h above bottom, ζ, c; and the four fixed-mass ones.
+/// The number of model columns of N modes.
 fn model_columns(n_modes: usize) -> usize {
-    6 * n_modes + CSV_TRAILING_COLUMNS.len()
+    schema::csv_width(n_modes, false)
 }
 
 /// A name as one CSV field: quoted (RFC 4180) only when it needs to be.
@@ -155,9 +136,9 @@ fn format_rows(rows: &[super::fly::TimelineRow], names: &CsvNames, out: &mut Vec
     let mut vehicle: Vec<u8> = Vec::with_capacity(128);
     let mut vehicle_key: Vec<u64> = Vec::with_capacity(8);
     let mut tank: Vec<u8> = Vec::with_capacity(1024);
-    let mut tank_key: Vec<u64> = Vec::with_capacity(64);
-    let mut values: Vec<f64> = Vec::with_capacity(64);
-    let mut key: Vec<u64> = Vec::with_capacity(64);
+    let mut tank_key: Vec<u64> = Vec::with_capacity(128);
+    let mut values: Vec<f64> = Vec::with_capacity(128);
+    let mut key: Vec<u64> = Vec::with_capacity(128);
     for row in rows {
         values.clear();
         values.extend_from_slice(&[
@@ -182,31 +163,7 @@ fn format_rows(rows: &[super::fly::TimelineRow], names: &CsvNames, out: &mut Vec
         values.extend_from_slice(&[row.liquid_mass_kg, row.depth_m, row.bond_number]);
         key.clear();
         match row.model() {
-            Some(model) => {
-                for mode in &model.modes {
-                    values.extend_from_slice(&[
-                        mode.omega_rad_s,
-                        mode.mass_kg,
-                        mode.height_from_surface_m,
-                        model.above_bottom_m(mode.height_from_surface_m),
-                    ]);
-                }
-                let fixed = model.fixed_height_memo_from_surface_m;
-                values.extend_from_slice(&[
-                    model.fixed_mass_kg,
-                    fixed,
-                    model.above_bottom_m(fixed),
-                    if model.fixed_mass_kg > 0.0 {
-                        model.fixed_height_cg_preserving_from_surface_m()
-                    } else {
-                        0.0 // no fixed mass, no height
-                    },
-                    model.fixed_inertia_kg_m2,
-                ]);
-                for mode in &model.modes {
-                    values.extend_from_slice(&[mode.damping_ratio, mode.damper_n_s_m()]);
-                }
-            }
+            Some(model) => schema::csv_values(model, None, &mut values),
             // The reason depends only on its kind and the Bond number, which is in `values`.
             None => key.push(match row.outside() {
                 Some(OutsideModel::NoAcceleration) => 1,
@@ -240,26 +197,17 @@ fn format_rows(rows: &[super::fly::TimelineRow], names: &CsvNames, out: &mut Vec
     }
 }
 
-/// What the height fields mean, written into the JSON files so they explain themselves.
+/// What the height keys and the time columns mean, written into the JSON files so they explain themselves.
 #[derive(Debug, Clone, Serialize)]
 pub struct Conventions {
-    pub height_m: &'static str,
-    pub height_above_bottom_m: &'static str,
-    pub fixed_height_m: &'static str,
-    pub fixed_height_cg_preserving_m: &'static str,
-    pub fixed_inertia_kg_m2: &'static str,
+    #[serde(flatten)]
+    pub model: schema::Conventions,
     pub t_s: &'static str,
     pub mission_time_s: &'static str,
 }
 
 pub const CONVENTIONS: Conventions = Conventions {
-    height_m: "from the undisturbed free surface, positive up towards the free surface (TM 33-306 Fig. A-3); \
-               masses sit at negative heights",
-    height_above_bottom_m: "from the flat bottom of the equivalent cylinder (TM 33-306 Fig. 1), positive up",
-    fixed_height_m: "memo Eq. (26)",
-    fixed_height_cg_preserving_m: "keeps the model's centre of mass at the liquid's (SP-106 / Dodge l0)",
-    fixed_inertia_kg_m2: "fixed-mass pitch inertia I0, its own about its point l0 (analytic/pitch.rs; \
-                          numeric/solver.rs for true-shape tanks, interpolated in fill)",
+    model: schema::CONVENTIONS,
     t_s: "from the maneuver's ignition",
     mission_time_s: "sum of the earlier burns' and coasts' durations plus t_s",
 };
@@ -388,7 +336,8 @@ pub struct RowRecord<'a> {
     pub tank: &'a str,
     pub role: Role,
     pub liquid_mass_kg: f64,
-    pub depth_m: f64,
+    /// The model's `fill_height_m`, known outside the model too.
+    pub fill_height_m: f64,
     pub bond_number: f64,
     /// `"model"` or `"outside_model"`.
     pub status: &'static str,
@@ -423,7 +372,7 @@ impl<'a> TimelineRecord<'a> {
                     tank: &tank.name,
                     role: tank.role,
                     liquid_mass_kg: row.liquid_mass_kg,
-                    depth_m: row.depth_m,
+                    fill_height_m: row.depth_m,
                     bond_number: row.bond_number,
                     status: if row.model().is_some() {
                         "model"

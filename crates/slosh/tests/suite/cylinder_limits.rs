@@ -67,7 +67,8 @@ fn shallow_tank_limit() {
         // Both fixed-mass heights are far outside the liquid here, but finite, and m_0 d_0 stays bounded.
         let record = ModelRecord::new(&model);
         assert!(
-            record.fixed_height_m.is_finite() && record.fixed_height_cg_preserving_m.is_finite()
+            record.fixed_height_memo_from_surface_m.is_finite()
+                && record.fixed_height_cg_preserving_from_surface_m.is_finite()
         );
     }
     let m0_3 = CylinderModes::new(3)

@@ -95,7 +95,7 @@ fn voyager_equivalent_cylinder_against_true_capsule() {
         );
         assert!(mid.mass_1_fraction < 3e-4, "{mid:?}");
         assert!(
-            mid.height_1_signed_m < 0.0 && mid.height_1_m < 0.011,
+            mid.height_1_from_surface_signed_m < 0.0 && mid.height_1_from_surface_m < 0.011,
             "{mid:?}"
         );
         let retro = s("retro", tank);
@@ -108,7 +108,7 @@ fn voyager_equivalent_cylinder_against_true_capsule() {
             "{retro:?}"
         );
         assert!(
-            (-0.08..-0.07).contains(&retro.height_1_signed_m),
+            (-0.08..-0.07).contains(&retro.height_1_from_surface_signed_m),
             "{retro:?}"
         );
         let trim = s("orbit-trim", tank);
@@ -121,7 +121,7 @@ fn voyager_equivalent_cylinder_against_true_capsule() {
             "{trim:?}"
         );
         assert!(
-            (-0.085..-0.075).contains(&trim.height_1_signed_m),
+            (-0.085..-0.075).contains(&trim.height_1_from_surface_signed_m),
             "{trim:?}"
         );
     }
@@ -129,14 +129,14 @@ fn voyager_equivalent_cylinder_against_true_capsule() {
     // radius or more into it to 0.055 %; ω₁ differs by 1 % or more only once the surface is below 0.92 R, in the
     // bottom hemisphere.
     for row in rows.iter().filter(|r| r.liquid_mass_kg > 0.0) {
-        if row.other.depth_m > radius {
+        if row.other.fill_height_m > radius {
             assert!(rel(row).abs() < 3.5e-3, "{row:?}");
         }
-        if row.other.depth_m > 1.5 * radius {
+        if row.other.fill_height_m > 1.5 * radius {
             assert!(rel(row).abs() < 6e-4, "{row:?}");
         }
         if rel(row).abs() > 0.01 {
-            assert!(row.other.depth_m < 0.92 * radius, "{row:?}");
+            assert!(row.other.fill_height_m < 0.92 * radius, "{row:?}");
         }
     }
     // The trends part too: in the retro burn the cylinder's ω₁ peaks (4.27 rad/s at 165 s) and falls to 3.55 rad/s
@@ -157,5 +157,5 @@ fn voyager_equivalent_cylinder_against_true_capsule() {
     // The same liquid at the same fill sits higher in the cylinder's flat-bottomed box: the capsule's free surface
     // is 0.216 m higher (the volume the hemisphere lacks, 2/3 π r³ less than π r³, over π r²: r/3).
     let first = &rows[0];
-    assert!((first.other.depth_m - first.base.depth_m - radius / 3.0).abs() < 1e-9);
+    assert!((first.other.fill_height_m - first.base.fill_height_m - radius / 3.0).abs() < 1e-9);
 }

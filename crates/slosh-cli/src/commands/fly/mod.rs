@@ -17,6 +17,7 @@ use crate::input::CliError;
 use crate::input::flight::{fly_mission, fly_options, load_autopilot, load_mission};
 use crate::output::Staged;
 use crate::output::display_units::UnitSystem;
+use crate::output::number::count;
 use crate::output::outdir;
 use crate::output::progress::Progress;
 use crate::plot;
@@ -63,6 +64,22 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
         &mut progress,
     )?;
     drop(progress);
+    if args.json {
+        #[derive(serde::Serialize)]
+        struct FlyJson<'a> {
+            #[serde(flatten)]
+            summary: SummaryRecord<'a>,
+            closed_loop: Option<&'a [stability::ManeuverStability]>,
+        }
+        let mut out = std::io::stdout().lock();
+        let record = FlyJson {
+            summary: SummaryRecord::new(&mission, flight.timeline()),
+            closed_loop: flight.closed_loop().map(|c| c.summaries.as_slice()),
+        };
+        serde_json::to_writer_pretty(&mut out, &record).map_err(std::io::Error::from)?;
+        writeln!(out)?;
+        return Ok(());
+    }
     print_summary(
         &mut std::io::stdout().lock(),
         &mission,
@@ -218,11 +235,11 @@ fn print_summary(
 ) -> std::io::Result<()> {
     writeln!(
         out,
-        "{}: {} maneuvers, {} tanks, {} lateral modes, step {} s ({})",
+        "{}: {}, {}, {}, step {} s ({})",
         mission.name,
-        mission.maneuvers.len(),
-        mission.tanks.len(),
-        timeline.n_modes,
+        count(mission.maneuvers.len(), "maneuver"),
+        count(mission.tanks.len(), "tank"),
+        count(timeline.n_modes, "lateral mode"),
         timeline.step_s,
         mission.source
     )?;
@@ -286,8 +303,25 @@ fn print_summary(
 }
 
 /// `slosh presets`.
-pub fn list_presets() -> Result<(), CliError> {
+pub fn list_presets(args: &crate::args::ListArgs) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();
+    if args.json {
+        #[derive(serde::Serialize)]
+        struct Entry {
+            name: &'static str,
+            summary: &'static str,
+        }
+        let entries: Vec<Entry> = presets()
+            .iter()
+            .map(|p| Entry {
+                name: p.name,
+                summary: p.summary,
+            })
+            .collect();
+        serde_json::to_writer_pretty(&mut out, &entries).map_err(std::io::Error::from)?;
+        writeln!(out)?;
+        return Ok(());
+    }
     for preset in presets() {
         writeln!(out, "{:<38} {}", preset.name, preset.summary)?;
     }

@@ -1,36 +1,28 @@
-//! `slosh shape`: any axisymmetric tank by the numerical solver (issue #5), one fill or a sweep, table, JSON or CSV.
+//! `slosh shape`: any axisymmetric tank by the numerical solver, one fill or a sweep; a table for people, or the
+//! model schema's JSON or CSV (docs/model-schema.md) when asked.
 
+mod kind;
 pub mod plots;
+mod print;
 
 use std::io::Write;
 
-use serde::Serialize;
-use slosh::fluid::{find_fluid, fluid_names};
+use slosh::fluid::{Fluid, find_fluid, fluid_names};
 use slosh::geometry::Fill;
-use slosh::numeric::{AxisymmetricSolver, AxisymmetricTank, End, ModelErrors, TankState};
-use slosh::units::{Dimension, parse_quantity};
+use slosh::numeric::{AxisymmetricSolver, AxisymmetricTank, TankState};
+use slosh::regime::{Regime, bond_number};
+use slosh::units::Dimension;
 use slosh::{InputError, MechanicalModel};
 
 use crate::args::ShapeArgs;
 use crate::input::damping::{self, WallShape};
 use crate::input::{CliError, positive, quantity};
-
-/// One fill of `slosh shape --json`: the model (SI, heights from the free surface, positive up) and its error
-/// estimate (absolute, same units).
-#[derive(Debug, Serialize)]
-struct FillReport {
-    tank: String,
-    tank_height_m: f64,
-    fill_fraction_by_volume: f64,
-    model: MechanicalModel,
-    error: ModelErrors,
-    degree: usize,
-    elements: usize,
-}
+use print::{FillReport, Inputs};
 
 pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
-    let tank = build_tank(args)?;
-    let density = resolve_density(args)?;
+    let tank = kind::build_tank(args)?;
+    let fluid = resolve_fluid(args)?;
+    let density = fluid.density_kg_m3;
     let accel = quantity("--accel", &args.accel, Dimension::Acceleration)?;
     if accel <= 0.0 {
         return Err(CliError::input(
@@ -41,47 +33,22 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
     }
     let solver =
         AxisymmetricSolver::new(args.modes).map_err(|e| lib("--modes", &args.modes, &e))?;
-    let fills: Vec<(Fill, &str, String)> = if let Some(n) = args.sweep {
-        if !(2..=1000).contains(&n) {
-            return Err(CliError::input("--sweep", n, "must be between 2 and 1000"));
-        }
-        (0..n)
-            .map(|k| {
-                let h = tank.height_m() * (0.02 + 0.96 * k as f64 / (n - 1) as f64);
-                (Fill::DepthM(h), "--sweep", n.to_string())
-            })
-            .collect()
-    } else if let Some(text) = &args.fill_height {
-        let h = positive("--fill-height", text, Dimension::Length)?;
-        vec![(Fill::DepthM(h), "--fill-height", text.clone())]
-    } else if let Some(text) = &args.liquid_mass {
-        let m = positive("--liquid-mass", text, Dimension::Mass)?;
-        vec![(Fill::MassKg(m), "--liquid-mass", text.clone())]
-    } else if let Some(text) = &args.liquid_volume {
-        let v = positive("--liquid-volume", text, Dimension::Volume)?;
-        vec![(Fill::VolumeM3(v), "--liquid-volume", text.clone())]
-    } else {
-        return Err(CliError::input(
-            "--fill-height",
-            "",
-            "give --fill-height, --liquid-mass, --liquid-volume or --sweep",
-        ));
-    };
+    let fills = fills(args, &tank)?;
     let capacity = tank.capacity_m3();
-    let wall_shape = match (args.tank.as_str(), args.bottom.as_str(), args.top.as_str()) {
+    let wall_shape = match (args.kind.as_str(), args.bottom.as_str(), args.top.as_str()) {
         ("sphere", _, _) => WallShape::Sphere,
         ("cylinder", "flat", _) => WallShape::Cylinder,
         _ => WallShape::Other,
     };
     let radius_m = tank.max_radius_m();
     let (damping, mut warnings) = damping::resolve(&args.damping, wall_shape, radius_m)?;
-    let fluid = match &args.fluid {
-        Some(name) => find_fluid(name).map(|entry| entry.fluid()),
-        None => None,
+    // Bo = ρ g R²/σ with R the tank's largest radius (memo Eq. 1 for the cylinder), when σ is known.
+    let bond = fluid
+        .surface_tension
+        .map(|sigma| bond_number(density, accel, radius_m, sigma));
+    if let Some(warning) = bond.and_then(|bo| Regime::of_bond_number(bo).warning(bo)) {
+        warnings.push(warning);
     }
-    .unwrap_or_else(|| {
-        slosh::fluid::Fluid::new("custom", density, 1.0, None).expect("density checked positive")
-    });
     let mut reports = Vec::with_capacity(fills.len());
     for (fill, arg, text) in fills {
         let state = TankState {
@@ -93,66 +60,58 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
             .model(&tank, state)
             .map_err(|e| lib(arg, &text, &e))?;
         if !damping.is_none() {
-            let fluid_needed = damping.wall.is_some() && fluid.kinematic_viscosity_m2_s.is_none();
-            if fluid_needed {
+            if damping.wall.is_some() && fluid.viscosity.is_none() {
                 return Err(CliError::input(
                     "--damping",
                     &args.damping.damping,
                     "needs the liquid's viscosity: give --fluid NAME",
                 ));
             }
-            for warning in damping::apply_to(&mut result.model, &damping, radius_m, &fluid)? {
+            for warning in
+                damping::apply_to(&mut result.model, &damping, radius_m, &fluid.for_damping())?
+            {
                 if !warnings.contains(&warning) {
                     warnings.push(warning);
                 }
             }
         }
-        reports.push(FillReport {
-            tank: args.tank.clone(),
-            tank_height_m: tank.height_m(),
-            fill_fraction_by_volume: tank.volume_m3(result.model.fill_height_m) / capacity,
-            model: result.model,
-            error: result.error,
-            degree: result.degree,
-            elements: result.elements,
-        });
+        reports.push(FillReport::new(&tank, &result, bond));
     }
+    let inputs = Inputs {
+        kind: args.kind.clone(),
+        tank_height_m: tank.height_m(),
+        capacity_m3: capacity,
+        max_radius_m: radius_m,
+        accel_m_s2: accel,
+        n_modes: args.modes,
+        density_kg_m3: density,
+        fluid: fluid.entry.clone(),
+    };
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir)?;
         let mut file = std::io::BufWriter::new(std::fs::File::create(dir.join("shape.csv"))?);
-        write_csv(&mut file, &reports, args.modes)?;
+        print::csv(&mut file, &reports, args.modes)?;
         file.flush()?;
         if reports.len() > 1 {
-            let models: Vec<MechanicalModel> = reports.iter().map(|r| r.model.clone()).collect();
-            let figures = plots::figures(&models, tank.height_m(), tank.max_radius_m(), &args.tank);
+            let models: Vec<MechanicalModel> = reports.iter().map(|r| r.raw.clone()).collect();
+            let figures = plots::figures(&models, tank.height_m(), radius_m, &args.kind);
             plots::write(dir, &figures).map_err(CliError::Plot)?;
         }
     }
     let mut out = std::io::stdout().lock();
     if args.json {
-        if reports.len() == 1 {
-            serde_json::to_writer_pretty(&mut out, &reports[0]).map_err(std::io::Error::from)?;
-        } else {
-            serde_json::to_writer_pretty(&mut out, &reports).map_err(std::io::Error::from)?;
-        }
-        writeln!(out)?;
+        print::json(&mut out, &inputs, &reports, &warnings)?;
+    } else if args.csv {
+        print::csv(&mut out, &reports, args.modes)?;
+    } else if reports.len() == 1 {
+        print::one_fill(&mut out, &inputs, &reports[0])?;
     } else {
-        writeln!(
-            out,
-            "{} tank, height {:.4} m, capacity {:.6} m3; numerical solver (degree {}), heights from the free \
-             surface, positive up; '±' is the error estimate",
-            args.tank,
-            tank.height_m(),
-            capacity,
-            reports[0].degree
-        )?;
-        write_csv(&mut out, &reports, args.modes)?;
-        if !damping.is_none() {
-            writeln!(out, "damping: {}", reports[0].model.damping.describe())?;
-        }
+        print::sweep(&mut out, &inputs, &reports)?;
     }
-    for warning in &warnings {
-        eprintln!("warning: {warning}");
+    if !args.json {
+        for warning in &warnings {
+            eprintln!("warning: {warning}");
+        }
     }
     Ok(())
 }
@@ -161,179 +120,135 @@ fn lib(arg: &str, value: &dyn std::fmt::Display, error: &InputError) -> CliError
     CliError::input(arg, value, format!("{}: {}", error.field, error.problem))
 }
 
-/// One row per fill: the model and, after each quantity, its error estimate.
-fn write_csv(out: &mut dyn Write, reports: &[FillReport], n: usize) -> std::io::Result<()> {
-    let mut header = vec![
-        "fill_height_m".to_string(),
-        "fill_fraction".into(),
-        "liquid_mass_kg".into(),
-        "liquid_cg_from_surface_m".into(),
-    ];
-    for k in 1..=n {
-        for name in ["omega_rad_s", "mass_kg", "height_m", "wall_wave"] {
-            header.push(format!("{name}_{k}"));
-            header.push(format!("{name}_{k}_error"));
-        }
+/// A share of the tank, `0.4` or `40%`, strictly between empty and full.
+fn share(arg: &str, text: &str) -> Result<f64, CliError> {
+    let trimmed = text.trim();
+    let (number, scale) = match trimmed.strip_suffix('%') {
+        Some(percent) => (percent.trim(), 0.01),
+        None => (trimmed, 1.0),
+    };
+    let value = number.parse::<f64>().map(|v| v * scale).map_err(|_| {
+        CliError::input(
+            arg,
+            text,
+            "not a share of the tank: give a fraction (0.4) or a percentage (40%)",
+        )
+    })?;
+    if !(value > 0.0 && value < 1.0) {
+        return Err(CliError::input(
+            arg,
+            text,
+            "must lie strictly between empty and full (0 and 1, or 0% and 100%)",
+        ));
     }
-    header.extend(
-        [
-            "fixed_mass_kg",
-            "fixed_mass_kg_error",
-            "fixed_height_m",
-            "fixed_height_m_error",
-            "fixed_inertia_kg_m2",
-            "fixed_inertia_kg_m2_error",
-        ]
-        .map(String::from),
-    );
-    for k in 1..=n {
-        header.push(format!("zeta_{k}"));
-        header.push(format!("log_decrement_{k}"));
-        header.push(format!("damper_{k}_n_s_m"));
-    }
-    writeln!(out, "{}", header.join(","))?;
-    for r in reports {
-        let m = &r.model;
-        let mut row = vec![
-            m.fill_height_m,
-            r.fill_fraction_by_volume,
-            m.liquid_mass_kg,
-            m.liquid_cg_from_surface_m,
-        ];
-        for (mode, e) in m.modes.iter().zip(&r.error.modes) {
-            row.extend([
-                mode.omega_rad_s,
-                e.omega_rad_s,
-                mode.mass_kg,
-                e.mass_kg,
-                mode.height_from_surface_m,
-                e.height_from_surface_m,
-                mode.wall_wave_per_displacement,
-                e.wall_wave_per_displacement,
-            ]);
-        }
-        row.extend([
-            m.fixed_mass_kg,
-            r.error.fixed_mass_kg,
-            m.fixed_height_memo_from_surface_m,
-            r.error.fixed_height_memo_from_surface_m,
-            m.fixed_inertia_kg_m2,
-            r.error.fixed_inertia_kg_m2,
-        ]);
-        for mode in &m.modes {
-            row.extend([
-                mode.damping_ratio,
-                mode.log_decrement(),
-                mode.damper_n_s_m(),
-            ]);
-        }
-        let cells: Vec<String> = row.iter().map(|v| format!("{v:.9e}")).collect();
-        writeln!(out, "{}", cells.join(","))?;
-    }
-    Ok(())
+    Ok(value)
 }
 
-fn resolve_density(args: &ShapeArgs) -> Result<f64, CliError> {
-    if let Some(text) = &args.density {
-        return positive("--density", text, Dimension::Density);
+/// The fills to solve, each with the option and text it came from (for errors).
+fn fills(
+    args: &ShapeArgs,
+    tank: &AxisymmetricTank,
+) -> Result<Vec<(Fill, &'static str, String)>, CliError> {
+    if let Some(n) = args.sweep {
+        if !(2..=1000).contains(&n) {
+            return Err(CliError::input("--sweep", n, "must be between 2 and 1000"));
+        }
+        return Ok((0..n)
+            .map(|k| {
+                let h = tank.height_m() * (0.02 + 0.96 * k as f64 / (n - 1) as f64);
+                (Fill::DepthM(h), "--sweep", n.to_string())
+            })
+            .collect());
     }
-    match &args.fluid {
-        Some(name) => find_fluid(name)
-            .map(|entry| entry.fluid().density_kg_m3)
-            .ok_or_else(|| {
-                CliError::input(
-                    "--fluid",
-                    name,
-                    format!("unknown fluid (known: {})", fluid_names()),
-                )
-            }),
-        None => Err(CliError::input(
+    let fill = if let Some(text) = &args.fill {
+        Fill::VolumeM3(share("--fill", text)? * tank.capacity_m3())
+    } else if let Some(text) = &args.fill_height {
+        if text.trim().ends_with('%') {
+            Fill::DepthM(share("--fill-height", text)? * tank.height_m())
+        } else {
+            Fill::DepthM(positive("--fill-height", text, Dimension::Length)?)
+        }
+    } else if let Some(text) = &args.liquid_mass {
+        Fill::MassKg(positive("--liquid-mass", text, Dimension::Mass)?)
+    } else if let Some(text) = &args.liquid_volume {
+        Fill::VolumeM3(positive("--liquid-volume", text, Dimension::Volume)?)
+    } else {
+        return Err(CliError::input(
+            "--fill",
+            "",
+            "give --fill, --fill-height, --liquid-mass, --liquid-volume or --sweep",
+        ));
+    };
+    let (arg, text) = [
+        ("--fill", &args.fill),
+        ("--fill-height", &args.fill_height),
+        ("--liquid-mass", &args.liquid_mass),
+        ("--liquid-volume", &args.liquid_volume),
+    ]
+    .into_iter()
+    .find_map(|(arg, text)| text.as_ref().map(|t| (arg, t.clone())))
+    .unwrap_or_default();
+    Ok(vec![(fill, arg, text)])
+}
+
+/// The liquid: a built-in fluid (its density overridden by --density), or a density alone.
+struct ShapeFluid {
+    /// The built-in fluid as used (density overridden), if one was named.
+    entry: Option<Fluid>,
+    density_kg_m3: f64,
+    surface_tension: Option<f64>,
+    viscosity: Option<f64>,
+}
+
+impl ShapeFluid {
+    /// The fluid for the damping correlations, which read only the viscosity.
+    fn for_damping(&self) -> Fluid {
+        self.entry.clone().unwrap_or(Fluid {
+            name: "custom".to_string(),
+            density_kg_m3: self.density_kg_m3,
+            surface_tension_n_m: f64::NAN,
+            kinematic_viscosity_m2_s: None,
+        })
+    }
+}
+
+fn resolve_fluid(args: &ShapeArgs) -> Result<ShapeFluid, CliError> {
+    let density = match &args.density {
+        Some(text) => Some(positive("--density", text, Dimension::Density)?),
+        None => None,
+    };
+    let entry = match &args.fluid {
+        Some(name) => Some(find_fluid(name).map(|e| e.fluid()).ok_or_else(|| {
+            CliError::input(
+                "--fluid",
+                name,
+                format!("unknown fluid (known: {})", fluid_names()),
+            )
+        })?),
+        None => None,
+    };
+    match (entry, density) {
+        (Some(mut fluid), density) => {
+            if let Some(density) = density {
+                fluid.density_kg_m3 = density;
+            }
+            Ok(ShapeFluid {
+                density_kg_m3: fluid.density_kg_m3,
+                surface_tension: Some(fluid.surface_tension_n_m),
+                viscosity: fluid.kinematic_viscosity_m2_s,
+                entry: Some(fluid),
+            })
+        }
+        (None, Some(density)) => Ok(ShapeFluid {
+            entry: None,
+            density_kg_m3: density,
+            surface_tension: None,
+            viscosity: None,
+        }),
+        (None, None) => Err(CliError::input(
             "--density",
             "",
             "missing: give --fluid NAME or --density",
         )),
     }
-}
-
-fn length(arg: &str, text: &Option<String>, default: Option<f64>) -> Result<f64, CliError> {
-    match (text, default) {
-        (Some(text), _) => {
-            let value = quantity(arg, text, Dimension::Length)?;
-            if value < 0.0 {
-                return Err(CliError::input(arg, text, "must not be negative"));
-            }
-            Ok(value)
-        }
-        (None, Some(value)) => Ok(value),
-        (None, None) => Err(CliError::input(arg, "", "missing for this --tank")),
-    }
-}
-
-fn end(arg: &str, text: &str) -> Result<End, CliError> {
-    let mut parts = text.split(':');
-    let kind = parts.next().unwrap_or_default();
-    let mut next_length = |what: &str| -> Result<f64, CliError> {
-        let part = parts
-            .next()
-            .ok_or_else(|| CliError::input(arg, text, format!("needs {what}")))?;
-        parse_quantity(part, Dimension::Length).map_err(|e| CliError::input(arg, text, e))
-    };
-    match kind {
-        "flat" => Ok(End::Flat),
-        "hemispherical" => Ok(End::Hemispherical),
-        "ellipsoidal" => Ok(End::Ellipsoidal {
-            depth_m: next_length("a depth, e.g. ellipsoidal:0.3m")?,
-        }),
-        "torispherical" => Ok(End::Torispherical {
-            crown_radius_m: next_length("crown and knuckle radii, e.g. torispherical:1m:0.1m")?,
-            knuckle_radius_m: next_length("a knuckle radius, e.g. torispherical:1m:0.1m")?,
-        }),
-        _ => Err(CliError::input(
-            arg,
-            text,
-            "unknown end (flat, hemispherical, ellipsoidal:DEPTH, torispherical:CROWN:KNUCKLE)",
-        )),
-    }
-}
-
-fn build_tank(args: &ShapeArgs) -> Result<AxisymmetricTank, CliError> {
-    let diameter = || length("--diameter", &args.diameter, None);
-    let shape = match args.tank.as_str() {
-        "sphere" => AxisymmetricTank::sphere(0.5 * diameter()?),
-        "capsule" => AxisymmetricTank::capsule(
-            0.5 * diameter()?,
-            length("--length", &args.length, Some(0.0))?,
-        ),
-        "cylinder" => AxisymmetricTank::cylinder(
-            0.5 * diameter()?,
-            length("--length", &args.length, Some(0.0))?,
-            end("--bottom", &args.bottom)?,
-            end("--top", &args.top)?,
-        ),
-        "frustum" | "cone" => AxisymmetricTank::frustum(
-            0.5 * diameter()?,
-            0.5 * length("--top-diameter", &args.top_diameter, None)?,
-            length("--length", &args.length, None)?,
-        ),
-        "contour" => {
-            let path = args
-                .contour
-                .as_ref()
-                .ok_or_else(|| CliError::input("--contour", "", "missing for --tank contour"))?;
-            let shown = path.display().to_string();
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::input("--contour", &shown, e))?;
-            let points = slosh::numeric::contour::parse_points(&text)
-                .map_err(|e| CliError::input("--contour", &shown, e))?;
-            AxisymmetricTank::from_points(&points)
-        }
-        _ => {
-            return Err(CliError::input(
-                "--tank",
-                &args.tank,
-                "unknown tank (sphere, capsule, cylinder, frustum, cone, contour)",
-            ));
-        }
-    };
-    shape.map_err(|e| lib("--tank", &args.tank, &e))
 }

@@ -1,4 +1,4 @@
-//! The figures of `slosh shape --sweep N --out DIR` (issue #5 item 3): against the fill height h/H, the
+//! The figures of `slosh shape --sweep N --out DIR`: against the fill height h/H, the
 //! dimensionless frequencies ω_n²R/g (R the tank's largest radius, g the settling acceleration; the form of
 //! Abramson, NASA SP-106, 1966, Fig. 2.6, and of the memo's Eq. 11 for the cylinder), the mass fractions m_n/m and
 //! m_0/m, and the heights d_n and d_0 (memo convention, TM 33-306 Fig. A-3: from the undisturbed free surface,

@@ -67,6 +67,12 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
     staged.write("report.html", html)?;
     staged.commit()?;
     drop(progress);
+    if args.json {
+        let mut out = std::io::stdout().lock();
+        serde_json::to_writer_pretty(&mut out, &summaries).map_err(std::io::Error::from)?;
+        writeln!(out)?;
+        return Ok(());
+    }
     print_summary(
         &mut std::io::stdout().lock(),
         &mission,
@@ -492,11 +498,11 @@ fn print_summary(
     let states = result.points.first().map_or(0, |p| p.analysis.n_states);
     writeln!(
         out,
-        "{}: closed loop, {} maneuvers, {} tanks x {} mode(s), {} states, step {} s ({})",
+        "{}: closed loop, {}, {} x {}, {} states, step {} s ({})",
         mission.name,
-        mission.maneuvers.len(),
-        mission.tanks.len(),
-        result.timeline.n_modes,
+        crate::output::number::count(mission.maneuvers.len(), "maneuver"),
+        crate::output::number::count(mission.tanks.len(), "tank"),
+        crate::output::number::count(result.timeline.n_modes, "mode"),
         states,
         result.timeline.step_s,
         mission.source

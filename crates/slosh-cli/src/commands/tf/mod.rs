@@ -10,6 +10,7 @@ use num_complex::Complex64;
 use serde::Serialize;
 use slosh::analytic::fluid_series::{FluidSeries, SeriesAccuracy};
 use slosh::model::MechanicalModel;
+use slosh::schema::ModelRecord;
 use slosh::transfer::rational::RationalTf;
 use slosh::transfer::state_space::StateSpace;
 use slosh::transfer::{
@@ -23,15 +24,15 @@ use crate::input::damping::modal_damping;
 use crate::input::tank::{ResolvedTank, resolve_model};
 use crate::input::{CliError, dimensionless, quantity};
 use crate::output::display_units::UnitSystem;
+use crate::output::number::sig;
 use crate::output::outdir;
 use crate::plot;
 
 #[derive(Debug, Serialize)]
 struct TfReport {
     tank_radius_m: f64,
-    depth_m: f64,
-    accel_m_s2: f64,
-    total_mass_kg: f64,
+    /// The model in the one schema (docs/model-schema.md).
+    model: ModelRecord,
     input: Excitation,
     zeta: f64,
     /// The flat cylinder's fluid series (memo Eqs. ); `null` for a true-shape tank, which has no
@@ -70,9 +71,7 @@ pub fn run(args: &TfArgs) -> Result<(), CliError> {
     };
     let report = TfReport {
         tank_radius_m: tank.state.radius_m,
-        depth_m: tank.state.depth_m,
-        accel_m_s2: tank.state.accel_m_s2,
-        total_mass_kg: model.liquid_mass_kg,
+        model: ModelRecord::new(&model),
         input: excitation,
         zeta,
         fluid_series: series.as_ref().map(|series| series.accuracy(tolerance)),
@@ -256,13 +255,16 @@ fn summary(report: &TfReport, tank: &ResolvedTank, out: Option<&Path>) -> String
     let mut text = String::new();
     let _ = writeln!(
         text,
-        "Transfer functions, input {:?}: tank radius {:.4} m, depth {:.4} m, accel {:.5} m/s2, {} modes, zeta {}",
-        report.input,
-        tank.state.radius_m,
-        tank.state.depth_m,
-        tank.state.accel_m_s2,
+        "Transfer functions, input {}: tank radius {} m, depth {} m, accel {} m/s2, {} modes, zeta {}",
+        match report.input {
+            Excitation::Displacement => "tank displacement x0",
+            Excitation::Acceleration => "tank acceleration",
+        },
+        sig(tank.state.radius_m, 5),
+        sig(tank.state.depth_m, 5),
+        sig(tank.state.accel_m_s2, 5),
         report.force.poles.len() / 2,
-        report.zeta
+        sig(report.zeta, 4)
     );
     match &report.fluid_series {
         Some(series) => {
@@ -295,8 +297,9 @@ fn summary(report: &TfReport, tank: &ResolvedTank, out: Option<&Path>) -> String
         );
         let _ = writeln!(
             text,
-            "  gain per unit acceleration: s -> 0 {:.6e} (liquid moving with the tank), s -> inf {:.6e} (fixed mass alone)",
-            tf.low_frequency_gain_per_accel, tf.high_frequency_gain_per_accel
+            "  gain per unit acceleration: s -> 0 {} (liquid moving with the tank), s -> inf {} (fixed mass alone)",
+            sig(tf.low_frequency_gain_per_accel, 7),
+            sig(tf.high_frequency_gain_per_accel, 7)
         );
         let _ = writeln!(text, "  poles (rad/s): {}", complex_list(&tf.poles));
         let _ = writeln!(text, "  zeros (rad/s): {}", complex_list(&tf.zeros));

@@ -1,0 +1,91 @@
+//! The tank of `slosh shape` from its options: the kind, its dimensions and its ends.
+
+use slosh::numeric::{AxisymmetricTank, End};
+use slosh::units::{Dimension, parse_quantity};
+
+use super::lib;
+use crate::args::ShapeArgs;
+use crate::input::{CliError, quantity};
+
+fn length(arg: &str, text: &Option<String>, default: Option<f64>) -> Result<f64, CliError> {
+    match (text, default) {
+        (Some(text), _) => {
+            let value = quantity(arg, text, Dimension::Length)?;
+            if value < 0.0 {
+                return Err(CliError::input(arg, text, "must not be negative"));
+            }
+            Ok(value)
+        }
+        (None, Some(value)) => Ok(value),
+        (None, None) => Err(CliError::input(arg, "", "missing for this --kind")),
+    }
+}
+
+fn end(arg: &str, text: &str) -> Result<End, CliError> {
+    let mut parts = text.split(':');
+    let kind = parts.next().unwrap_or_default();
+    let mut next_length = |what: &str| -> Result<f64, CliError> {
+        let part = parts
+            .next()
+            .ok_or_else(|| CliError::input(arg, text, format!("needs {what}")))?;
+        parse_quantity(part, Dimension::Length).map_err(|e| CliError::input(arg, text, e))
+    };
+    match kind {
+        "flat" => Ok(End::Flat),
+        "hemispherical" => Ok(End::Hemispherical),
+        "ellipsoidal" => Ok(End::Ellipsoidal {
+            depth_m: next_length("a depth, e.g. ellipsoidal:0.3m")?,
+        }),
+        "torispherical" => Ok(End::Torispherical {
+            crown_radius_m: next_length("crown and knuckle radii, e.g. torispherical:1m:0.1m")?,
+            knuckle_radius_m: next_length("a knuckle radius, e.g. torispherical:1m:0.1m")?,
+        }),
+        _ => Err(CliError::input(
+            arg,
+            text,
+            "unknown end (flat, hemispherical, ellipsoidal:DEPTH, torispherical:CROWN:KNUCKLE)",
+        )),
+    }
+}
+
+pub fn build_tank(args: &ShapeArgs) -> Result<AxisymmetricTank, CliError> {
+    let diameter = || length("--diameter", &args.diameter, None);
+    let shape = match args.kind.as_str() {
+        "sphere" => AxisymmetricTank::sphere(0.5 * diameter()?),
+        "capsule" => AxisymmetricTank::capsule(
+            0.5 * diameter()?,
+            length("--length", &args.length, Some(0.0))?,
+        ),
+        "cylinder" => AxisymmetricTank::cylinder(
+            0.5 * diameter()?,
+            length("--length", &args.length, Some(0.0))?,
+            end("--bottom", &args.bottom)?,
+            end("--top", &args.top)?,
+        ),
+        "frustum" | "cone" => AxisymmetricTank::frustum(
+            0.5 * diameter()?,
+            0.5 * length("--top-diameter", &args.top_diameter, None)?,
+            length("--length", &args.length, None)?,
+        ),
+        "contour" => {
+            let path = args
+                .contour
+                .as_ref()
+                .ok_or_else(|| CliError::input("--contour", "", "missing for --kind contour"))?;
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| CliError::input("--contour", &shown, e))?;
+            let points = slosh::numeric::contour::parse_points(&text)
+                .map_err(|e| CliError::input("--contour", &shown, e))?;
+            AxisymmetricTank::from_points(&points)
+        }
+        _ => {
+            return Err(CliError::input(
+                "--kind",
+                &args.kind,
+                "unknown kind (sphere, capsule, cylinder, frustum, cone, contour)",
+            ));
+        }
+    };
+    shape.map_err(|e| lib("--kind", &args.kind, &e))
+}
