@@ -107,7 +107,11 @@ impl Autopilot {
                     !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
                 });
             let field = key.map_or("autopilot".to_string(), |key| format!("autopilot.{key}"));
-            at(&span, &field, error.message().trim().replace('\n', " "))
+            at(
+                &span,
+                &field,
+                crate::error::with_suggestion(&error.message().trim().replace('\n', " ")),
+            )
         })?;
         let Some(table) = file.autopilot else {
             return Ok(None);

@@ -30,7 +30,7 @@ pub(super) fn parse(
     let file: MissionFile = toml::from_str(text).map_err(|error| {
         let span = error.span().unwrap_or(0..0);
         let field = field_at(text, &span);
-        let problem = error.message().trim().replace('\n', " ");
+        let problem = crate::error::with_suggestion(&error.message().trim().replace('\n', " "));
         at(text, source, &span, field, problem)
     })?;
     Checker {

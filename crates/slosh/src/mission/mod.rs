@@ -93,13 +93,13 @@ const PRESETS: &[Preset] = &[
     Preset {
         name: "voyager-1973-cruise",
         summary: "voyager-1973 with its interplanetary cruise as a 180-day coast (duration assumed) between \
-                  midcourse and retro: rows outside the model (issue #6)",
+                  midcourse and retro: rows outside the model",
         toml: include_str!("../../data/presets/voyager-1973-cruise.toml"),
     },
     Preset {
         name: "voyager-1973-true-capsule",
         summary: "voyager-1973 with each tank flown on its true capsule shape (hemispherical ends, 51 in, 64 ft3) \
-                  instead of the memo's equivalent cylinder (issue #5)",
+                  instead of the memo's equivalent cylinder",
         toml: include_str!("../../data/presets/voyager-1973-true-capsule.toml"),
     },
     Preset {
