@@ -5,6 +5,7 @@ mod common;
 
 mod coast;
 mod compare;
+mod consistency;
 mod docs;
 mod export;
 mod fly;

@@ -108,9 +108,12 @@ fn tank_shape_timeline_tf_and_pitch_write_a_model_with_the_same_keys() {
     }
 }
 
+/// A documented file: its name, the columns before the model's and after.
+type FileColumns = (String, Vec<String>, Vec<String>);
+
 /// The guide's tables: (the model's columns as (CSV name pattern, has an error column), each file's leading and
 /// trailing columns).
-fn documented() -> (Vec<(String, bool)>, Vec<(String, Vec<String>, Vec<String>)>) {
+fn documented() -> (Vec<(String, bool)>, Vec<FileColumns>) {
     let doc = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../docs/model-schema.md"
