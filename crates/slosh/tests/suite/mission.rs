@@ -345,8 +345,15 @@ fn csv_numbers_read_back_to_the_timeline_bit_for_bit() {
     slosh::mission::output::write_timeline_csv(&mission, &timeline, &mut csv).unwrap();
     let text = String::from_utf8(csv).unwrap();
     let mut lines = text.lines();
-    // 28 model columns (I0 the last), ζ and damper per mode, then status and reason (issue #6: appended at the end).
-    assert_eq!(lines.next().unwrap().split(',').count(), 28 + 3 * 2 + 2);
+    // 11 leading columns, the model schema's for 3 modes, then status and reason.
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header.len(), 11 + slosh::schema::csv_width(3, false) + 2);
+    let column = |name: &str| header.iter().position(|c| *c == name).unwrap() - 3;
+    let (omega_2, above_bottom_3, inertia) = (
+        column("omega_2_rad_s"),
+        column("height_3_above_bottom_m"),
+        column("fixed_inertia_kg_m2"),
+    );
     let mut count = 0;
     for (line, row) in lines.zip(&timeline.rows) {
         let fields: Vec<&str> = line.split(',').collect();
@@ -371,25 +378,14 @@ fn csv_numbers_read_back_to_the_timeline_bit_for_bit() {
             row.depth_m,
             row.bond_number,
         ];
-        for mode in &m.modes {
-            expected.extend([
-                mode.omega_rad_s,
-                mode.mass_kg,
-                mode.height_from_surface_m,
-                m.above_bottom_m(mode.height_from_surface_m),
-            ]);
-        }
-        let fixed = m.fixed_height_memo_from_surface_m;
-        expected.extend([
-            m.fixed_mass_kg,
-            fixed,
-            m.above_bottom_m(fixed),
-            m.fixed_height_cg_preserving_from_surface_m(),
-            m.fixed_inertia_kg_m2,
-        ]);
-        for mode in &m.modes {
-            expected.extend([mode.damping_ratio, mode.damper_n_s_m()]);
-        }
+        slosh::schema::csv_values(m, None, &mut expected);
+        // A few columns by name, from the model itself.
+        assert_eq!(numbers[omega_2], m.modes[1].omega_rad_s);
+        assert_eq!(
+            numbers[above_bottom_3],
+            m.above_bottom_m(m.modes[2].height_from_surface_m)
+        );
+        assert_eq!(numbers[inertia], m.fixed_inertia_kg_m2);
         assert_eq!(numbers, expected, "{line}");
         count += 1;
     }
