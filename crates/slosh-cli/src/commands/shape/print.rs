@@ -257,7 +257,7 @@ pub fn sweep(out: &mut impl Write, inputs: &Inputs, reports: &[FillReport]) -> i
         format!("{:>11}", "mass kg"),
     ];
     for n in 1..=inputs.n_modes {
-        header.push(format!("{:>11}", format!("omega{n} rad/s")));
+        header.push(format!("{:>13}", format!("omega{n} rad/s")));
     }
     header.extend([
         format!("{:>8}", "m1/m"),
@@ -274,7 +274,7 @@ pub fn sweep(out: &mut impl Write, inputs: &Inputs, reports: &[FillReport]) -> i
             format!("{:>11}", sig(model.liquid_mass_kg, 6)),
         ];
         for mode in &model.modes {
-            cells.push(format!("{:>11}", sig(mode.omega_rad_s, 6)));
+            cells.push(format!("{:>13}", sig(mode.omega_rad_s, 6)));
         }
         let relative = model.error.as_ref().map_or(0.0, |e| {
             e.modes
