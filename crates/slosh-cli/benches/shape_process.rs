@@ -27,7 +27,7 @@ fn benches(c: &mut Criterion) {
     group.bench_function("process_start", |b| b.iter(|| run(&["--version"])));
     let sphere = [
         "shape",
-        "--tank",
+        "--kind",
         "sphere",
         "--diameter",
         "2m",
@@ -39,7 +39,7 @@ fn benches(c: &mut Criterion) {
     });
     let sweep = [
         "shape",
-        "--tank",
+        "--kind",
         "capsule",
         "--diameter",
         "51in",

@@ -12,7 +12,7 @@ use slosh::numeric::{AxisymmetricSolver, AxisymmetricTank, End, FillTable, TankS
 use crate::convert::{to_py, value_error};
 use crate::model::PyModel;
 
-/// An axisymmetric tank contour, z up from its lowest point (the numerical solver's input, `slosh shape --tank`).
+/// An axisymmetric tank contour, z up from its lowest point (the numerical solver's input, `slosh shape --kind`).
 #[pyclass(name = "TankShape", module = "slosh", frozen)]
 #[derive(Clone)]
 pub struct PyTankShape {

@@ -53,8 +53,8 @@ def test_batch_broadcasts_and_names_the_bad_state():
 
 
 SHAPES = [
-    ("sphere", lambda: slosh.TankShape.sphere(1.0), ["--tank", "sphere", "--diameter", "2m"], 0.8),
-    ("capsule", lambda: slosh.TankShape.capsule(0.6477, 0.5), ["--tank", "capsule", "--diameter", "1.2954m",
+    ("sphere", lambda: slosh.TankShape.sphere(1.0), ["--kind", "sphere", "--diameter", "2m"], 0.8),
+    ("capsule", lambda: slosh.TankShape.capsule(0.6477, 0.5), ["--kind", "capsule", "--diameter", "1.2954m",
                                                                "--length", "0.5m"], 1.0),
 ]
 

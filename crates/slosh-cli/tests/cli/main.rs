@@ -5,11 +5,13 @@ mod common;
 
 mod coast;
 mod compare;
+mod consistency;
 mod docs;
 mod export;
 mod fly;
 mod pitch;
 mod report_browser;
+mod schema;
 mod shape;
 mod stability;
 mod tank;
