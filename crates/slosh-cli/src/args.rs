@@ -67,7 +67,8 @@ pub struct StabilityArgs {
     /// Output directory; replaced as a whole when the analysis succeeds, untouched when it fails.
     #[arg(long, default_value = "slosh-stability")]
     pub out: std::path::PathBuf,
-    /// Number of lateral slosh modes per tank in the vehicle model (3, as `slosh fly`, so both give the same margins).
+    /// Number of lateral slosh modes per tank in the vehicle model (3, as `slosh fly`, so both give the same margins),
+    /// 1 to 5: each output time is a closed-loop eigenproblem whose cost grows as the cube of the modes.
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Output time step, with a unit (e.g. 1s). The end of every burn is analysed as well.
@@ -97,7 +98,7 @@ pub struct BasiliskArgs {
     /// Output JSON file.
     #[arg(long)]
     pub out: std::path::PathBuf,
-    /// Number of lateral slosh modes N per tank.
+    /// Number of lateral slosh modes N per tank, 1 to 50 (the numerical solver's limit for a true-shape tank).
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Output time step, with a unit (e.g. 10s). The end of every burn is written as well.
@@ -145,7 +146,8 @@ pub struct ShapeArgs {
     /// Top end of a cylinder, as --bottom.
     #[arg(long, default_value = "flat")]
     pub top: String,
-    /// Contour file for --tank contour: CSV lines `z_m,r_m` (metres, z non-decreasing; a header line is skipped).
+    /// Contour file for --tank contour: CSV lines `z_m,r_m` (metres, z non-decreasing; a header line, blank lines and
+    /// `#` comments are skipped); at most 10,000 points and 1 MiB.
     #[arg(long)]
     pub contour: Option<std::path::PathBuf>,
 
@@ -159,7 +161,7 @@ pub struct ShapeArgs {
     /// Liquid volume in the tank (e.g. 0.5m3).
     #[arg(long, group = "fill", allow_hyphen_values = true)]
     pub liquid_volume: Option<String>,
-    /// A sweep of this many fills, evenly in height from 2 % to 98 % of the tank.
+    /// A sweep of this many fills (2 to 100), evenly in height from 2 % to 98 % of the tank.
     #[arg(long, group = "fill")]
     pub sweep: Option<usize>,
 
@@ -172,7 +174,11 @@ pub struct ShapeArgs {
     /// Liquid density, overriding the fluid's (e.g. 90.48lbm/ft3).
     #[arg(long, allow_hyphen_values = true)]
     pub density: Option<String>,
-    /// Number of lateral slosh modes N (1..=50).
+    /// Surface tension, overriding the fluid's (e.g. 0.072N/m): a Bond number at or below 10 is refused, as by
+    /// `slosh tank`. Needed when there is no --fluid.
+    #[arg(long, allow_hyphen_values = true)]
+    pub surface_tension: Option<String>,
+    /// Number of lateral slosh modes N (1..=50, the numerical solver's limit).
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     #[command(flatten)]
@@ -197,7 +203,8 @@ pub struct FlyArgs {
     /// Output directory; replaced as a whole when the flight succeeds, untouched when it fails.
     #[arg(long, default_value = "slosh-out")]
     pub out: std::path::PathBuf,
-    /// Number of lateral slosh modes N per tank.
+    /// Number of lateral slosh modes N per tank: 1 to 50 (the numerical solver's limit), and 1 to 5 for a mission
+    /// with an [autopilot], whose report carries the closed-loop analysis (its cost grows as the cube of the modes).
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Output time step, with a unit (e.g. 1s, 0.5s, 10ms). The end of every burn is written as well.
@@ -250,7 +257,8 @@ pub struct TankStateArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub viscosity: Option<String>,
 
-    /// Number of lateral slosh modes N (m = 1, n = 1..N).
+    /// Number of lateral slosh modes N (m = 1, n = 1..N): up to 100,000 for `tank` (the closed form), up to 100 for
+    /// `tf`, `pitch` and `response` (their poles and zeros cost N³), up to 50 at a true-shape mission point.
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
 
@@ -322,15 +330,18 @@ pub struct TfArgs {
     /// ratios (0 unless --damping or --baffle, or the mission's tank, gives them).
     #[arg(long)]
     pub zeta: Option<String>,
-    /// Relative accuracy to which the fluid's series is summed.
+    /// Relative accuracy to which the fluid's series is summed, 1e-11 to 1e-2 (tighter needs more than 200,000
+    /// terms).
     #[arg(long, default_value = "1e-9")]
     pub tolerance: String,
-    /// Lowest and highest Bode frequency (default: 0.05 ω1 to 5 ω_N).
+    /// Lowest Bode frequency (default 0.05 ω₁), at least 1e-6 ω₁: below it every response is its static limit.
     #[arg(long, allow_hyphen_values = true)]
     pub freq_min: Option<String>,
+    /// Highest Bode frequency (default 5 ω_N, at most 100 ω₁): the fluid's series sums every pole below twice this
+    /// frequency exactly, about 23,000 of them at 100 ω₁.
     #[arg(long, allow_hyphen_values = true)]
     pub freq_max: Option<String>,
-    /// Number of Bode frequencies, log-spaced.
+    /// Number of Bode frequencies, log-spaced, 2 to 100,000.
     #[arg(long, default_value_t = 2000)]
     pub points: usize,
     /// Write Bode data (CSV), plots and the state space (JSON, Python, MATLAB) into this directory.
@@ -365,7 +376,7 @@ pub struct PitchArgs {
     /// Modal damping ratio for every mode.
     #[arg(long, default_value = "0")]
     pub zeta: String,
-    /// Number of Bode frequencies in the JSON (0.05 omega_1 to 5 omega_N, log-spaced).
+    /// Number of Bode frequencies in the JSON (0.05 omega_1 to 5 omega_N, log-spaced), 1 to 100,000.
     #[arg(long, default_value_t = 200)]
     pub points: usize,
     /// Print one JSON object (with Bode data and the state space) instead of the summary.
@@ -407,7 +418,7 @@ pub struct ResponseArgs {
     /// Duration of the response (e.g. 60s).
     #[arg(long, default_value = "60s", allow_hyphen_values = true)]
     pub duration: String,
-    /// Output step (e.g. 0.05s).
+    /// Output step (e.g. 0.05s); --duration / --dt is at most 100,000 samples.
     #[arg(long, default_value = "0.05s", allow_hyphen_values = true)]
     pub dt: String,
     /// Modal damping ratio for every mode. Default: the model's own ratios (see `slosh tf --help`).

@@ -29,7 +29,7 @@ fn bode(c: &mut Criterion) {
     );
     c.bench_function("bode_fluid_1e-9_and_3_mode_model_10000_freqs", |b| {
         b.iter(|| {
-            let series = FluidSeries::new(state, 1e-9).unwrap();
+            let series = FluidSeries::new(state, 1e-9, omegas[omegas.len() - 1]).unwrap();
             let mut checksum = 0.0;
             for &omega in &omegas {
                 let s = Complex64::new(0.0, omega);

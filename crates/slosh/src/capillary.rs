@@ -62,6 +62,10 @@ pub enum OutsideModel {
     LowBond(f64),
     /// No liquid left.
     Dry,
+    /// The tank is exactly full (a flat cylinder filled to its top): there is no free surface, so no slosh; the
+    /// liquid moves with the tank as a rigid body. A true-shape tank is never flown full (its fill table stops just
+    /// under 100 %, [`crate::mission::true_shape`]).
+    Full,
 }
 
 impl OutsideModel {
@@ -77,6 +81,9 @@ impl OutsideModel {
                 bond_text(bo)
             ),
             OutsideModel::Dry => "tank empty: no liquid to slosh".to_string(),
+            OutsideModel::Full => {
+                "tank full: no free surface, so no slosh; the liquid moves with the tank as a rigid body".to_string()
+            }
         }
     }
 
@@ -86,6 +93,7 @@ impl OutsideModel {
             OutsideModel::NoAcceleration => "coast",
             OutsideModel::LowBond(_) => "low_bond",
             OutsideModel::Dry => "dry",
+            OutsideModel::Full => "full",
         }
     }
 }

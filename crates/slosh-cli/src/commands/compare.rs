@@ -44,6 +44,7 @@ fn load(arg: &str, text: &str) -> Result<Mission, CliError> {
 }
 
 pub fn run(args: &CompareArgs) -> Result<(), CliError> {
+    crate::input::output_dir("--out", &args.out)?;
     let step_s = positive("--step", &args.step, Dimension::Time)?;
     let options = FlyOptions { n_modes: 3, step_s };
     let (base, other) = (load("--base", &args.base)?, load("--other", &args.other)?);

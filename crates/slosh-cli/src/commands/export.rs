@@ -18,6 +18,7 @@ pub fn run(command: &ExportCommand) -> Result<(), CliError> {
 }
 
 fn basilisk(args: &BasiliskArgs) -> Result<(), CliError> {
+    crate::input::output_file("--out", &args.out)?;
     let options = fly_options(&args.step, args.modes)?;
     let damping_ratio = match &args.damping_ratio {
         Some(text) => {

@@ -14,7 +14,7 @@ use slosh::units::Dimension;
 
 use crate::args::{FieldKind, FixedHeightKind, PitchArgs};
 use crate::input::tank::resolve_model;
-use crate::input::{CliError, dimensionless, quantity};
+use crate::input::{CliError, dimensionless, quantity, ranges};
 
 #[derive(Debug, Serialize)]
 struct PitchReport {
@@ -44,6 +44,18 @@ struct BodeRow {
 }
 
 pub fn run(args: &PitchArgs) -> Result<(), CliError> {
+    ranges::modes(
+        args.tank.modes,
+        ranges::TRANSFER_MAX_MODES,
+        "poles and zeros of an N-mode transfer function cost N cubed",
+    )?;
+    if args.points == 0 || args.points > ranges::PITCH_MAX_POINTS {
+        return Err(CliError::input(
+            "--points",
+            args.points,
+            format!("must be between 1 and {}", ranges::PITCH_MAX_POINTS),
+        ));
+    }
     let (tank, model) = resolve_model(&args.tank, &args.point)?;
     let zeta = dimensionless("--zeta", &args.zeta)?;
     let damping = ModalDamping::uniform(model.modes.len(), zeta)
@@ -76,13 +88,6 @@ pub fn run(args: &PitchArgs) -> Result<(), CliError> {
     let pivot_from_surface_m = pivot_above_bottom_m - model.fill_height_m;
     let pitching = Pitching::new(pivot_from_surface_m, fixed_height, field)
         .map_err(|e| CliError::input("--pivot-above-bottom", &args.pivot_above_bottom, e))?;
-    if args.points == 0 || args.points > 100_000 {
-        return Err(CliError::input(
-            "--points",
-            args.points,
-            "must be between 1 and 100000",
-        ));
-    }
     let omega_1 = model.modes[0].omega_rad_s;
     let omega_n = model.modes[model.modes.len() - 1].omega_rad_s;
     let bode = log_frequencies(0.05 * omega_1, 5.0 * omega_n, args.points)

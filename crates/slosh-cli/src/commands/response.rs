@@ -12,12 +12,20 @@ use slosh::units::Dimension;
 use crate::args::ResponseArgs;
 use crate::commands::tf::plots::response_figures;
 use crate::input::tank::resolve_model;
-use crate::input::{CliError, dimensionless, positive, quantity};
+use crate::input::{CliError, dimensionless, positive, quantity, ranges};
 use crate::output::display_units::UnitSystem;
 use crate::output::outdir;
 use crate::plot;
 
 pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
+    ranges::modes(
+        args.tank.modes,
+        ranges::TRANSFER_MAX_MODES,
+        "poles and zeros of an N-mode transfer function cost N cubed",
+    )?;
+    if let Some(out) = &args.out {
+        crate::input::output_dir("--out", out)?;
+    }
     let (tank, model) = resolve_model(&args.tank, &args.point)?;
     let units = UnitSystem::parse(&args.units)?;
     let damping = modal_damping(args.zeta.as_deref(), &model)?;
@@ -31,6 +39,19 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
     }
     let duration = positive("--duration", &args.duration, Dimension::Time)?;
     let dt = positive("--dt", &args.dt, Dimension::Time)?;
+    let samples = duration / dt;
+    if samples > ranges::RESPONSE_MAX_SAMPLES {
+        return Err(CliError::input(
+            "--dt",
+            &args.dt,
+            format!(
+                "gives {samples:.3e} samples over --duration {}; at most {:e} (a longer --dt or a shorter \
+                 --duration)",
+                args.duration,
+                ranges::RESPONSE_MAX_SAMPLES
+            ),
+        ));
+    }
     let motion = parse_motion(&args.motion, args.steady)?;
     let samples = time_response(&model, &damping, &motion, duration, dt)
         .map_err(|e| CliError::input("--dt", &args.dt, e))?;

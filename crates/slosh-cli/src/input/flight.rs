@@ -7,8 +7,7 @@ use slosh::control::Autopilot;
 use slosh::mission::{FlyOptions, Mission, MissionError, Timeline, fly, preset, presets};
 use slosh::units::Dimension;
 
-use crate::input::tank::check_modes;
-use crate::input::{CliError, positive};
+use crate::input::{CliError, positive, ranges};
 
 /// The mission file if one is given, else the named preset, else `default` (a preset name); with neither and no
 /// default, an input error (clap normally requires one of them; this keeps a wrong call exit 2, not a panic).
@@ -31,11 +30,16 @@ pub fn load_mission(
     .map_err(CliError::Mission)
 }
 
-/// `--step` (a time with a unit, positive) and `--modes` (1..=MAX_MODES) as fly options.
+/// `--step` (a time with a unit, positive) and `--modes` (1..=[`ranges::NUMERIC_MAX_MODES`], the numerical
+/// solver's limit for a true-shape tank) as fly options.
 pub fn fly_options(step_text: &str, n_modes: usize) -> Result<FlyOptions, CliError> {
     let step_s = positive("--step", step_text, Dimension::Time)?;
     Ok(FlyOptions {
-        n_modes: check_modes(n_modes)?,
+        n_modes: ranges::modes(
+            n_modes,
+            ranges::NUMERIC_MAX_MODES,
+            "the numerical solver's limit for a true-shape tank",
+        )?,
         step_s,
     })
 }

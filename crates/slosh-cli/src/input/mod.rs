@@ -2,9 +2,11 @@
 
 pub mod damping;
 pub mod flight;
+pub mod ranges;
 pub mod tank;
 
 use std::fmt;
+use std::path::Path;
 
 use slosh::InputError;
 use slosh::units::{Dimension, parse_quantity};
@@ -113,4 +115,57 @@ pub fn dimensionless(arg: &str, text: &str) -> Result<f64, CliError> {
         return Err(CliError::input(arg, text, "is not a finite number"));
     }
     Ok(value)
+}
+
+/// An output directory `--out` that can be written, checked before any work: it is not a file, and the nearest
+/// directory that exists on its way (where it, or the staging directory beside it, will be created) takes a file.
+/// A failure is an input error naming the path (exit 2), not a write error after the work.
+pub fn output_dir(arg: &str, path: &Path) -> Result<(), CliError> {
+    let shown = path.display().to_string();
+    if path.exists() && !path.is_dir() {
+        return Err(CliError::input(arg, &shown, "is a file, not a directory"));
+    }
+    writable_parent(arg, &shown, path)
+}
+
+/// An output file `--out`: not a directory, and its directory takes a file.
+pub fn output_file(arg: &str, path: &Path) -> Result<(), CliError> {
+    let shown = path.display().to_string();
+    if path.is_dir() {
+        return Err(CliError::input(arg, &shown, "is a directory, not a file"));
+    }
+    writable_parent(arg, &shown, path)
+}
+
+/// The nearest existing ancestor of `path` (its parent first) is a directory in which a file can be made.
+fn writable_parent(arg: &str, shown: &str, path: &Path) -> Result<(), CliError> {
+    let absolute = std::path::absolute(path).map_err(|e| CliError::input(arg, shown, e))?;
+    let Some(mut dir) = absolute.parent() else {
+        return Err(CliError::input(arg, shown, "has no parent directory"));
+    };
+    while !dir.exists() {
+        dir = match dir.parent() {
+            Some(parent) => parent,
+            None => return Err(CliError::input(arg, shown, "has no existing ancestor")),
+        };
+    }
+    if !dir.is_dir() {
+        return Err(CliError::input(
+            arg,
+            shown,
+            format!("'{}' is a file, not a directory", dir.display()),
+        ));
+    }
+    let probe = dir.join(format!(".slosh-write-probe-{}", std::process::id()));
+    match std::fs::File::create(&probe) {
+        Ok(_) => {
+            let _ = std::fs::remove_file(&probe);
+            Ok(())
+        }
+        Err(e) => Err(CliError::input(
+            arg,
+            shown,
+            format!("cannot write in '{}': {e}", dir.display()),
+        )),
+    }
 }

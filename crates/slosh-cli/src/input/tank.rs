@@ -1,7 +1,7 @@
 //! The tank options shared by `tank`, `tf` and `response`, and a point of a flown mission, turned into a validated
 //! cylinder state.
 
-use slosh::analytic::{CylinderModes, CylinderState, MAX_MODES};
+use slosh::analytic::{CylinderModes, CylinderState};
 use slosh::fluid::{Fluid, find_fluid, fluid_names};
 use slosh::geometry::{Fill, FlatCylinder};
 use slosh::mission::{FlyOptions, Mission, fly, preset};
@@ -10,7 +10,7 @@ use slosh::units::Dimension;
 
 use crate::args::{DampingArgs, MissionPointArgs, TankStateArgs};
 use crate::input::damping::{self, WallShape};
-use crate::input::{CliError, optional_positive, positive, quantity};
+use crate::input::{CliError, optional_positive, positive, quantity, ranges};
 
 /// A cylinder state with the fluid it holds, and which argument gave the fill (for error messages).
 pub struct ResolvedTank {
@@ -26,16 +26,14 @@ pub struct ResolvedTank {
     pub fill_text: String,
 }
 
-/// Checks the number of modes.
+/// Checks the number of modes against the closed form's own bound (a command that does more per mode checks its
+/// tighter bound first, [`crate::input::ranges`]).
 pub fn check_modes(n_modes: usize) -> Result<usize, CliError> {
-    if n_modes == 0 || n_modes > MAX_MODES {
-        return Err(CliError::input(
-            "--modes",
-            n_modes,
-            format!("must be between 1 and {MAX_MODES}"),
-        ));
-    }
-    Ok(n_modes)
+    ranges::modes(
+        n_modes,
+        ranges::TANK_MAX_MODES,
+        "a bound on memory for the closed form",
+    )
 }
 
 /// The tank options, each checked: exit 2 with one line naming the option for anything missing or wrong.

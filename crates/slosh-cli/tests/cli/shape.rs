@@ -18,6 +18,8 @@ fn half_full_sphere_json_has_the_model_and_its_errors() {
         "1m/s2",
         "--density",
         "1000kg/m3",
+        "--surface-tension",
+        "0.072N/m",
         "--json",
     ]);
     assert_eq!(

@@ -9,9 +9,16 @@
 //! (Eq. A-117 rearranged with s⁴/(s²+p²) = s² − s² p²/(s²+p²).)
 //!
 //! ## Summation
-//! Terms are kept until the remaining tail, estimated as n·|term_n| (the terms fall at least as n⁻², so the tail of a
-//! p-power series is at most term_n·n/(p−1)), is below `tolerance` times the force and moment scales m and m(|B|+h),
-//! or until [`MAX_TERMS`]. The number of terms and the tail estimate are reported.
+//! The series is summed for every s with |s| ≤ ω_max, the highest frequency the caller will evaluate. A term left out
+//! changes the sums by −A_n s²/(s² + p_n²) (and likewise B_n): small where p_n ≫ |s|, but near a pole p_n ≈ |s| it is
+//! resonant, however small A_n is. So terms are kept
+//! 1. at least up to the first n with p_n² ≥ 4 ω_max²: for every later n and |s| ≤ ω_max, |s²/(s² + p_n²)| ≤
+//!    (1/4)/(1 − 1/4) = 1/3, so the omitted part is at most a third of Σ_{n>N} |A_n|;
+//! 2. and until that static tail, estimated as n·|term_n| (the terms fall at least as n⁻², so the tail of a p-power
+//!    series is at most term_n·n/(p−1)), is below `tolerance` times the force and moment scales m and m(|B|+h).
+//!
+//! The series refuses when either needs more than [`MAX_TERMS`] terms (a very shallow tank, h/a ≪ 1e-4, at a tight
+//! tolerance; or an ω_max hundreds of times the first mode's). The number of terms and the tail estimate are reported.
 //!
 //! Evaluating the sum at many s is accelerated without approximation beyond the tolerance: past the first K(s) terms,
 //! where p_n² ≥ 4|s|², 1/(1 + s²/p_n²) is expanded in powers of s²/p_n² (ratio ≤ 1/4, 26 powers ⇒ < 1e-15), and the
@@ -27,7 +34,7 @@ use crate::bessel::JPrimeZeros;
 use crate::error::InputError;
 
 /// The most terms a series will sum (shallow liquid, h/a ≪ 1e-4, converges slowly: terms fall as n⁻² until
-/// n ≈ a/(πh)).
+/// n ≈ a/(πh); a deep tank needs n ≈ 4 (ω_max/ω₁)² ξ₁/π terms to pass ω_max, 23,000 at 100 ω₁).
 pub const MAX_TERMS: usize = 200_000;
 const POWERS: usize = 26;
 /// Suffix sums are stored for every K below this, then at powers of two (memory: 0.4 kB per level).
@@ -37,6 +44,8 @@ const DENSE_LEVELS: usize = 2048;
 #[derive(Debug, Clone)]
 pub struct FluidSeries {
     mass_kg: f64,
+    /// The highest |s| at which the sums meet the tolerance.
+    max_omega_rad_s: f64,
     /// (A_n, B_n, p_n²) for n = 1..terms.
     terms: Vec<(f64, f64, f64)>,
     /// 1 − Σ A_n and B − Σ B_n over all kept terms: the fluid's "fixed" parts.
@@ -56,17 +65,31 @@ pub struct SeriesAccuracy {
 }
 
 impl FluidSeries {
-    /// Sums the series for `state` to the relative `tolerance` (e.g. 1e-9).
-    pub fn new(state: CylinderState, tolerance: f64) -> Result<Self, InputError> {
+    /// Sums the series for `state` to the relative `tolerance` (e.g. 1e-9), at every s with |s| ≤
+    /// `max_omega_rad_s`.
+    pub fn new(
+        state: CylinderState,
+        tolerance: f64,
+        max_omega_rad_s: f64,
+    ) -> Result<Self, InputError> {
         let state = state.validated()?;
         if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
             return Err(InputError::new("tolerance", tolerance, "must be in (0, 1)"));
         }
+        if !(max_omega_rad_s.is_finite() && max_omega_rad_s >= 0.0) {
+            return Err(InputError::new(
+                "max_omega_rad_s",
+                max_omega_rad_s,
+                "must be a finite frequency, 0 or more",
+            ));
+        }
         let (a, h, g) = (state.radius_m, state.depth_m, state.accel_m_s2);
         let b_static = a * a / (4.0 * h) - 0.5 * h;
         let moment_scale = b_static.abs() + h;
+        let four_omega2 = 4.0 * max_omega_rad_s * max_omega_rad_s;
         let mut terms = Vec::new();
         let mut tail_estimate = f64::INFINITY;
+        let mut past_omega = false;
         for xi_n in JPrimeZeros::new(1).take(MAX_TERMS) {
             let lambda = xi_n / a;
             let x = lambda * h;
@@ -74,24 +97,47 @@ impl FluidSeries {
             let inv = 1.0 / (xi_n * xi_n - 1.0);
             let a_n = 2.0 * t.tanh_over_x * inv;
             let b_n = 2.0 * (2.0 * t.sech - 1.0) * inv / (lambda * lambda * h);
-            terms.push((a_n, b_n, g * lambda * t.tanh));
+            let p2 = g * lambda * t.tanh;
+            terms.push((a_n, b_n, p2));
             let n = terms.len() as f64;
             tail_estimate = (n * a_n).max(n * b_n.abs() / moment_scale);
-            if tail_estimate < tolerance {
+            past_omega = p2 >= four_omega2;
+            if past_omega && tail_estimate < tolerance {
                 break;
             }
+        }
+        if !past_omega {
+            return Err(InputError::new(
+                "max_omega_rad_s",
+                max_omega_rad_s,
+                "is beyond the 200000th pole of the fluid series: too high a frequency to sum exactly",
+            ));
+        }
+        if tail_estimate >= tolerance {
+            return Err(InputError::new(
+                "tolerance",
+                tolerance,
+                "is not reached within 200000 terms of the series for this depth/radius (a very shallow tank \
+                 converges slowly): ask for a looser tolerance",
+            ));
         }
         let force_direct = 1.0 - terms.iter().map(|t| t.0).sum::<f64>();
         let moment_direct_m = b_static - terms.iter().map(|t| t.1).sum::<f64>();
         let levels = Self::suffix_moments(&terms);
         Ok(Self {
             mass_kg: state.liquid_mass_kg(),
+            max_omega_rad_s,
             terms,
             force_direct,
             moment_direct_m,
             levels,
             tail_estimate,
         })
+    }
+
+    /// The highest |s| at which [`FluidSeries::per_acceleration`] meets the tolerance.
+    pub fn max_omega_rad_s(&self) -> f64 {
+        self.max_omega_rad_s
     }
 
     /// Suffix sums Σ_{n>K} w_n p_n^{−2j} at K = 0, 1, 2, 4, …, accumulated from the last term back.
@@ -135,7 +181,8 @@ impl FluidSeries {
         }
     }
 
-    /// (F/a0 in kg, M_0/a0 in kg·m) at s.
+    /// (F/a0 in kg, M_0/a0 in kg·m) at s, within the tolerance for |s| ≤ [`FluidSeries::max_omega_rad_s`] (beyond
+    /// it, a pole of the omitted terms may lie near s).
     pub fn per_acceleration(&self, s: Complex64) -> (Complex64, Complex64) {
         let s2 = s * s;
         let four_s2 = 4.0 * s2.norm();

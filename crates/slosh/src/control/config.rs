@@ -75,10 +75,7 @@ impl Autopilot {
     /// The `[autopilot]` of a mission file, `None` if it has none.
     pub fn load(path: &Path) -> Result<Option<Autopilot>, MissionError> {
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| MissionError::File {
-            file: source.clone(),
-            problem: error.to_string(),
-        })?;
+        let text = crate::mission::config::read_text(path)?;
         Self::from_toml_str(&text, &source)
     }
 

@@ -294,6 +294,13 @@ pub fn analyse(
     let model = LoopModel::new(plane, autopilot)?;
     let a_closed = model.a_closed();
     let mut closed = eigenvalues(a_closed.clone(), "closed loop")?;
+    // A verdict needs finite poles: with none, or an overflowed one, "max Re = -inf" would read as stable.
+    if closed.is_empty() || closed.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        return Err(ControlError::Plant {
+            context: "closed loop".into(),
+            problem: "the plant gives no finite closed-loop poles (an input far outside any vehicle?)".into(),
+        });
+    }
     let core = model
         .a_open
         .view((0, 0), (model.n_core, model.n_core))

@@ -21,6 +21,74 @@ use super::config::{
 
 mod tank;
 
+/// The physical range of a mission quantity, SI, and why nothing outside it is a tank, a propellant or a vehicle:
+/// a value outside is refused where it is written (a thrust of 1e308 N would give an infinite Bond number, a position
+/// of 1e308 m infinite inertias).
+pub(super) struct Limits {
+    min: f64,
+    max: f64,
+    /// Whether `min` itself is allowed (a mass of 0 is; a thrust of 0 is not).
+    min_allowed: bool,
+    unit: &'static str,
+    why: &'static str,
+}
+
+const fn limits(min: f64, min_allowed: bool, max: f64, unit: &'static str, why: &'static str) -> Limits {
+    Limits {
+        min,
+        max,
+        min_allowed,
+        unit,
+        why,
+    }
+}
+
+pub(super) const POSITION: Limits = limits(-1e4, true, 1e4, "m", "a point of a vehicle, within 10 km of its origin");
+pub(super) const ITEM_MASS: Limits = limits(0.0, true, 1e8, "kg", "up to 100,000 t, above any vehicle built");
+pub(super) const ITEM_INERTIA: Limits = limits(0.0, true, 1e12, "kg*m2", "up to 1e12 kg*m2");
+pub(super) const THRUST: Limits = limits(
+    1e-3,
+    true,
+    1e8,
+    "N",
+    "from a 1-mN thruster to 100 MN, above any engine built",
+);
+pub(super) const ISP: Limits = limits(1.0, true, 1e5, "s", "from 1 s to 100,000 s, above electric propulsion");
+pub(super) const MIXTURE_RATIO: Limits = limits(0.0, true, 100.0, "", "an O/F from 0 to 100");
+pub(super) const DELTA_V: Limits = limits(0.0, false, 1e5, "m/s", "up to 100 km/s");
+pub(super) const BURN_TIME: Limits = limits(0.0, false, 1e8, "s", "up to 1e8 s, about three years");
+pub(super) const COAST: Limits = limits(0.0, false, 1e10, "s", "up to 1e10 s, about 300 years");
+pub(super) const TANK_DIAMETER: Limits = limits(1e-3, true, 100.0, "m", "a tank from 1 mm to 100 m across");
+pub(super) const TANK_LENGTH: Limits = limits(0.0, false, 1e3, "m", "up to 1 km");
+pub(super) const TANK_VOLUME: Limits = limits(0.0, false, 1e6, "m3", "up to 1e6 m3");
+pub(super) const LOAD_MASS: Limits = limits(0.0, false, 1e9, "kg", "up to 1e9 kg");
+pub(super) const DENSITY: Limits = limits(
+    10.0,
+    true,
+    3e4,
+    "kg/m3",
+    "a liquid, from liquid hydrogen (71 kg/m3) to mercury (13,534 kg/m3) with margin",
+);
+pub(super) const SURFACE_TENSION: Limits = limits(
+    1e-5,
+    true,
+    10.0,
+    "N/m",
+    "a liquid's, from liquid helium (3.7e-4 N/m) to molten metals (about 2 N/m) with margin",
+);
+pub(super) const VISCOSITY: Limits = limits(
+    1e-9,
+    true,
+    1.0,
+    "m2/s",
+    "a liquid's kinematic viscosity, from liquid helium (2e-8 m2/s) to heavy oils with margin",
+);
+pub(super) const BAFFLE_HEIGHT: Limits = limits(0.0, false, 1e3, "m", "up to 1 km");
+pub(super) const WAVE_AMPLITUDE: Limits = limits(0.0, false, 100.0, "m", "up to 100 m");
+
+/// The longest name, characters: names become file names (plots/NAME-*.svg) and table cells.
+pub const MAX_NAME_CHARS: usize = 64;
+
 /// Parses and checks mission TOML; `source` names it in messages.
 pub(super) fn parse(
     text: &str,
@@ -68,7 +136,7 @@ struct MissionFile {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Header {
-    name: String,
+    name: Text,
     #[serde(default)]
     description: String,
 }
@@ -288,6 +356,33 @@ impl Checker<'_> {
         Ok(si)
     }
 
+    /// A quantity within its physical [`Limits`].
+    fn ranged(
+        &self,
+        field: &str,
+        value: &Text,
+        dimension: Dimension,
+        limits: &Limits,
+    ) -> Result<f64, MissionError> {
+        let si = self.quantity(field, value, dimension)?;
+        let above_min = si > limits.min || (limits.min_allowed && si == limits.min);
+        if !(above_min && si <= limits.max) {
+            let (open, unit) = (if limits.min_allowed { "" } else { "above " }, limits.unit);
+            return self.error(
+                &value.span(),
+                field,
+                format!(
+                    "'{}' is outside {open}{:e} to {:e} {unit} ({})",
+                    value.get_ref(),
+                    limits.min,
+                    limits.max,
+                    limits.why
+                ),
+            );
+        }
+        Ok(si)
+    }
+
     /// A body-frame position; `field` is e.g. `tank.position`, and each coordinate is blamed as `tank.position.x`.
     fn position(
         &self,
@@ -299,7 +394,12 @@ impl Checker<'_> {
         };
         let p = position.get_ref();
         let coordinate = |axis: &str, value: &Text| {
-            self.quantity(&format!("{field}.{axis}"), value, Dimension::Length)
+            self.ranged(
+                &format!("{field}.{axis}"),
+                value,
+                Dimension::Length,
+                &POSITION,
+            )
         };
         Ok(Some([
             coordinate("x", &p.x)?,
@@ -317,6 +417,23 @@ impl Checker<'_> {
         if value.is_empty() {
             return self.error(&name.span(), field, "must not be empty");
         }
+        if value.chars().count() > MAX_NAME_CHARS {
+            return self.error(
+                &name.span(),
+                field,
+                format!(
+                    "has {} characters; at most {MAX_NAME_CHARS} (names become file names)",
+                    value.chars().count()
+                ),
+            );
+        }
+        if let Some(c) = value.chars().find(|c| c.is_control()) {
+            return self.error(
+                &name.span(),
+                field,
+                format!("contains the control character {c:?}; a name is one line of text"),
+            );
+        }
         if taken.contains(&value) {
             return self.error(&name.span(), field, format!("'{value}' is used twice"));
         }
@@ -328,35 +445,20 @@ impl Checker<'_> {
         for item in &file.vehicle.mass_items {
             let names: Vec<&str> = mass_items.iter().map(|m| m.name.as_str()).collect();
             let name = self.name("vehicle.mass_item.name", &item.name, &names)?;
-            let mass_kg = self.quantity("vehicle.mass_item.mass", &item.mass, Dimension::Mass)?;
-            if mass_kg < 0.0 {
-                return self.error(
-                    &item.mass.span(),
-                    "vehicle.mass_item.mass",
-                    format!(
-                        "'{}' is negative; a mass must be zero or more",
-                        item.mass.get_ref()
-                    ),
-                );
-            }
+            let mass_kg = self.ranged(
+                "vehicle.mass_item.mass",
+                &item.mass,
+                Dimension::Mass,
+                &ITEM_MASS,
+            )?;
             let pitch_inertia_kg_m2 = match &item.pitch_inertia {
                 Some(value) => {
-                    let inertia = self.quantity(
+                    self.ranged(
                         "vehicle.mass_item.pitch_inertia",
                         value,
                         Dimension::MomentOfInertia,
-                    )?;
-                    if inertia < 0.0 {
-                        return self.error(
-                            &value.span(),
-                            "vehicle.mass_item.pitch_inertia",
-                            format!(
-                                "'{}' is negative; an inertia must be zero or more",
-                                value.get_ref()
-                            ),
-                        );
-                    }
-                    inertia
+                        &ITEM_INERTIA,
+                    )?
                 }
                 None => 0.0,
             };
@@ -406,7 +508,7 @@ impl Checker<'_> {
 
         Ok(Mission {
             source: self.source.to_string(),
-            name: file.mission.name,
+            name: self.name("mission.name", &file.mission.name, &[])?,
             description: file.mission.description,
             mass_items,
             tanks,
@@ -421,15 +523,15 @@ impl Checker<'_> {
         name: String,
         tanks: &[Tank],
     ) -> Result<Engine, MissionError> {
-        let thrust_n = self.positive("engine.thrust", &engine.thrust, Dimension::Force)?;
-        let isp_s = self.positive("engine.isp", &engine.isp, Dimension::Time)?;
+        let thrust_n = self.ranged("engine.thrust", &engine.thrust, Dimension::Force, &THRUST)?;
+        let isp_s = self.ranged("engine.isp", &engine.isp, Dimension::Time, &ISP)?;
         let ratio = *engine.mixture_ratio.get_ref();
         let span = engine.mixture_ratio.span();
-        if !ratio.is_finite() || ratio < 0.0 {
+        if !(MIXTURE_RATIO.min..=MIXTURE_RATIO.max).contains(&ratio) {
             return self.error(
                 &span,
                 "engine.mixture_ratio",
-                format!("{ratio} must be a finite O/F of zero or more"),
+                format!("{ratio} is outside 0 to 100 ({})", MIXTURE_RATIO.why),
             );
         }
         for role in [Role::Fuel, Role::Oxidizer] {
@@ -565,7 +667,7 @@ impl Checker<'_> {
                 )
             })?;
         let thrust_n = match &maneuver.thrust {
-            Some(thrust) => self.positive("maneuver.thrust", thrust, Dimension::Force)?,
+            Some(thrust) => self.ranged("maneuver.thrust", thrust, Dimension::Force, &THRUST)?,
             None => engines[engine].thrust_n,
         };
         let end_span = end_file.span();
@@ -582,11 +684,21 @@ impl Checker<'_> {
         }
         let end_condition = if let Some(dv) = &end.delta_v {
             EndCondition::DeltaV {
-                delta_v_m_s: self.positive("maneuver.end.delta_v", dv, Dimension::Velocity)?,
+                delta_v_m_s: self.ranged(
+                    "maneuver.end.delta_v",
+                    dv,
+                    Dimension::Velocity,
+                    &DELTA_V,
+                )?,
             }
         } else if let Some(time) = &end.burn_time {
             EndCondition::BurnTime {
-                burn_time_s: self.positive("maneuver.end.burn_time", time, Dimension::Time)?,
+                burn_time_s: self.ranged(
+                    "maneuver.end.burn_time",
+                    time,
+                    Dimension::Time,
+                    &BURN_TIME,
+                )?,
             }
         } else {
             let depleted = end.depleted.as_ref().expect("one end condition is present");
@@ -637,7 +749,7 @@ impl Checker<'_> {
             );
         };
         Ok(Coast {
-            duration_s: self.positive("maneuver.duration", duration, Dimension::Time)?,
+            duration_s: self.ranged("maneuver.duration", duration, Dimension::Time, &COAST)?,
         })
     }
 }

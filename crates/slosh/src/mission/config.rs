@@ -347,10 +347,7 @@ impl Mission {
     /// Reads and checks a mission file.
     pub fn load(path: &Path) -> Result<Mission, MissionError> {
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| MissionError::File {
-            file: source.clone(),
-            problem: error.to_string(),
-        })?;
+        let text = read_text(path)?;
         super::check::parse(&text, &source, path.parent())
     }
 
@@ -365,4 +362,40 @@ impl Mission {
         self.mass_items.iter().map(|item| item.mass_kg).sum::<f64>()
             + self.tanks.iter().map(|tank| tank.load_kg).sum::<f64>()
     }
+}
+
+/// The largest mission file read, bytes: a mission of a hundred tanks and maneuvers is about 50 kB.
+pub const MAX_MISSION_BYTES: u64 = 1 << 22;
+
+/// A mission file's text: refused by size before reading, and at its line and column when it is not UTF-8.
+pub fn read_text(path: &Path) -> Result<String, MissionError> {
+    let source = path.display().to_string();
+    let fail = |problem: String| MissionError::File {
+        file: source.clone(),
+        problem,
+    };
+    let size = std::fs::metadata(path)
+        .map_err(|e| fail(e.to_string()))?
+        .len();
+    if size > MAX_MISSION_BYTES {
+        return Err(fail(format!(
+            "is {size} bytes; a mission file may have at most {MAX_MISSION_BYTES} bytes"
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let valid = e.utf8_error().valid_up_to();
+        let text = String::from_utf8_lossy(&e.as_bytes()[..valid]).into_owned();
+        let location = line_column(&text, text.len());
+        MissionError::At {
+            file: source.clone(),
+            line: location.line,
+            column: location.column,
+            field: "mission file".into(),
+            problem: format!(
+                "not UTF-8 text (byte 0x{:02x}); save the file as UTF-8",
+                e.as_bytes()[valid]
+            ),
+        }
+    })
 }

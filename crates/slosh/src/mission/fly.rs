@@ -53,6 +53,9 @@ use serde::Serialize;
 /// above the 0.01-s voyager flight's 100,000 or so.
 pub const MAX_ROWS_PER_MANEUVER: usize = 20_000_000;
 
+/// The longest burn flown, s (about three years): beyond it the thrust is far too small for the vehicle.
+pub const MAX_BURN_S: f64 = 1e8;
+
 /// How to fly.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlyOptions {
@@ -326,6 +329,13 @@ pub fn fly(mission: &Mission, options: &FlyOptions) -> Result<Timeline, MissionE
             return Err(fail(format!("burn time {t_end} s leaves no vehicle mass")));
         }
 
+        // A burn this long is a thrust far too small for the vehicle, not a step too fine: blame the maneuver.
+        if t_end > MAX_BURN_S {
+            return Err(fail(format!(
+                "the burn lasts {t_end:.3e} s at {thrust:.4e} N, more than {MAX_BURN_S:e} s (three years): the \
+                 thrust is too small for this vehicle or the end condition too large"
+            )));
+        }
         let n_tanks = mission.tanks.len();
         let n_times = t_end / step;
         if n_times * n_tanks as f64 > MAX_ROWS_PER_MANEUVER as f64 {
@@ -333,7 +343,7 @@ pub fn fly(mission: &Mission, options: &FlyOptions) -> Result<Timeline, MissionE
                 option: "step_s",
                 problem: format!(
                     "{step} s gives {n_times:.3e} output times x {n_tanks} tanks for maneuver '{}' \
-                     ({t_end:.1} s); at most {MAX_ROWS_PER_MANEUVER} rows per maneuver",
+                     ({t_end:.4e} s); at most {MAX_ROWS_PER_MANEUVER} rows per maneuver: give a longer step",
                     maneuver.name
                 ),
             });
@@ -377,9 +387,11 @@ pub fn fly(mission: &Mission, options: &FlyOptions) -> Result<Timeline, MissionE
                     tank.fluid.surface_tension_n_m,
                 );
                 let sigma = tank.fluid.surface_tension_n_m;
-                if let Err(why) =
-                    check_gravity_dominated(rho, accel, cylinder.radius_m, sigma, m / rho)
-                {
+                // A flat cylinder filled to its top has no free surface (a true shape is never flown full).
+                let full = shapes[i].is_none() && depth >= cylinder.length_m() * (1.0 - 1e-9);
+                let outside = check_gravity_dominated(rho, accel, cylinder.radius_m, sigma, m / rho)
+                    .and_then(|bo| if full { Err(OutsideModel::Full) } else { Ok(bo) });
+                if let Err(why) = outside {
                     if !warned_outside[i] {
                         warned_outside[i] = true;
                         warnings.push(match why {

@@ -212,6 +212,7 @@ fn format_rows(rows: &[super::fly::TimelineRow], names: &CsvNames, out: &mut Vec
                 Some(OutsideModel::NoAcceleration) => 1,
                 Some(OutsideModel::LowBond(_)) => 2,
                 Some(OutsideModel::Dry) | None => 3,
+                Some(OutsideModel::Full) => 4,
             }),
         }
         key.extend(values.iter().map(|v| v.to_bits()));

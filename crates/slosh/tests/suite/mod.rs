@@ -6,6 +6,7 @@ mod cylinder_limits;
 mod cylinder_reference;
 mod damping;
 mod dynamic_similarity;
+mod fluid_series;
 mod memo_example;
 mod mission;
 mod numeric;

@@ -160,12 +160,12 @@ fn gains_and_poles() {
 fn fluid_series_converges_to_the_long_direct_sum() {
     for h_over_a in [0.05, 0.5, 1.3, 4.0] {
         let s0 = state(h_over_a);
-        let series = FluidSeries::new(s0, 1e-10).unwrap();
+        let m = s0.liquid_mass_kg();
+        let omega_1 = (s0.accel_m_s2 * 1.8411837813406593 / s0.radius_m).sqrt();
+        let series = FluidSeries::new(s0, 1e-10, 60.0 * omega_1).unwrap();
         let accuracy = series.accuracy(1e-10);
         assert!(accuracy.n_terms >= 1 && accuracy.estimated_relative_tail < 1e-10);
         let direct = CylinderModes::new(20_000).unwrap();
-        let m = s0.liquid_mass_kg();
-        let omega_1 = (s0.accel_m_s2 * 1.8411837813406593 / s0.radius_m).sqrt();
         for s in probes(omega_1)
             .into_iter()
             .chain([Complex64::new(0.0, 60.0 * omega_1)])
@@ -192,8 +192,8 @@ fn fluid_series_converges_to_the_long_direct_sum() {
 #[test]
 fn truncated_models_approach_the_fluid() {
     let s0 = state(0.9);
-    let series = FluidSeries::new(s0, 1e-11).unwrap();
     let s = Complex64::new(0.0, 2.7);
+    let series = FluidSeries::new(s0, 1e-11, s.norm()).unwrap();
     let (fluid, _) = series.per_acceleration(s);
     let mut previous = f64::INFINITY;
     for n_modes in [1usize, 2, 4, 8, 16] {

@@ -24,6 +24,7 @@ use crate::plot;
 const DEFAULT_PRESET: &str = "voyager-1973";
 
 pub fn run(args: &FlyArgs) -> Result<(), CliError> {
+    crate::input::output_dir("--out", &args.out)?;
     let options = fly_options(&args.step, args.modes)?;
     let units = UnitSystem::parse(&args.units)?;
     let mission = load_mission(
@@ -46,6 +47,11 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     )?;
     let flight = match autopilot {
         Some(autopilot) => {
+            crate::input::ranges::modes(
+                args.modes,
+                crate::input::ranges::CLOSED_LOOP_MAX_MODES,
+                "the report's closed-loop analysis of a mission with an [autopilot]",
+            )?;
             progress.at(0, "closed loop");
             let result = stability::analyse_flown(&mission, &autopilot, timeline, &args.step)?;
             let summaries = stability::summaries(&mission, &result);

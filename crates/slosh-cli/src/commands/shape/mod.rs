@@ -13,7 +13,7 @@ use slosh::{InputError, MechanicalModel};
 
 use crate::args::ShapeArgs;
 use crate::input::damping::{self, WallShape};
-use crate::input::{CliError, positive, quantity};
+use crate::input::{CliError, positive, quantity, ranges};
 
 /// One fill of `slosh shape --json`: the model (SI, heights from the free surface, positive up) and its error
 /// estimate (absolute, same units).
@@ -29,6 +29,26 @@ struct FillReport {
 }
 
 pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
+    ranges::modes(
+        args.modes,
+        ranges::NUMERIC_MAX_MODES,
+        "the numerical solver's limit",
+    )?;
+    if let Some(n) = args.sweep
+        && !(2..=ranges::SHAPE_MAX_SWEEP).contains(&n)
+    {
+        return Err(CliError::input(
+            "--sweep",
+            n,
+            format!(
+                "must be between 2 and {} (each fill is one eigenproblem)",
+                ranges::SHAPE_MAX_SWEEP
+            ),
+        ));
+    }
+    if let Some(out) = &args.out {
+        crate::input::output_dir("--out", out)?;
+    }
     let tank = build_tank(args)?;
     let density = resolve_density(args)?;
     let accel = quantity("--accel", &args.accel, Dimension::Acceleration)?;
@@ -39,12 +59,10 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
             "must be positive: the gravity-dominated model needs a settling acceleration",
         ));
     }
+    check_bond(args, density, accel, tank.max_radius_m())?;
     let solver =
         AxisymmetricSolver::new(args.modes).map_err(|e| lib("--modes", &args.modes, &e))?;
     let fills: Vec<(Fill, &str, String)> = if let Some(n) = args.sweep {
-        if !(2..=1000).contains(&n) {
-            return Err(CliError::input("--sweep", n, "must be between 2 and 1000"));
-        }
         (0..n)
             .map(|k| {
                 let h = tank.height_m() * (0.02 + 0.96 * k as f64 / (n - 1) as f64);
@@ -153,6 +171,39 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
     }
     for warning in &warnings {
         eprintln!("warning: {warning}");
+    }
+    Ok(())
+}
+
+/// Bo ≤ 10 is refused as by `slosh tank`: capillary forces dominate and the gravity-dominated model does not apply.
+/// The surface tension is --surface-tension's, else the fluid's.
+fn check_bond(args: &ShapeArgs, density: f64, accel: f64, radius_m: f64) -> Result<(), CliError> {
+    let sigma = match (&args.surface_tension, &args.fluid) {
+        (Some(text), _) => positive("--surface-tension", text, Dimension::SurfaceTension)?,
+        (None, Some(name)) => find_fluid(name)
+            .map(|entry| entry.fluid().surface_tension_n_m)
+            .ok_or_else(|| {
+                CliError::input(
+                    "--fluid",
+                    name,
+                    format!("unknown fluid (known: {})", fluid_names()),
+                )
+            })?,
+        (None, None) => {
+            return Err(CliError::input(
+                "--surface-tension",
+                "",
+                "missing: give --fluid NAME or --surface-tension (e.g. 0.072N/m); the Bond number needs it",
+            ));
+        }
+    };
+    let bond = slosh::regime::bond_number(density, accel, radius_m, sigma);
+    if !(bond > slosh::capillary::BOND_REFUSE) {
+        return Err(CliError::input(
+            "--accel",
+            &args.accel,
+            slosh::capillary::OutsideModel::LowBond(bond).reason(),
+        ));
     }
     Ok(())
 }
@@ -321,11 +372,10 @@ fn build_tank(args: &ShapeArgs) -> Result<AxisymmetricTank, CliError> {
                 .as_ref()
                 .ok_or_else(|| CliError::input("--contour", "", "missing for --tank contour"))?;
             let shown = path.display().to_string();
-            let text = std::fs::read_to_string(path)
+            let text = slosh::numeric::contour::read(path)
                 .map_err(|e| CliError::input("--contour", &shown, e))?;
-            let points = slosh::numeric::contour::parse_points(&text)
-                .map_err(|e| CliError::input("--contour", &shown, e))?;
-            AxisymmetricTank::from_points(&points)
+            return slosh::numeric::contour::parse_tank(&text)
+                .map_err(|e| CliError::input("--contour", &shown, e));
         }
         _ => {
             return Err(CliError::input(

@@ -15,8 +15,8 @@ use slosh::control::{
 use slosh::mission::{FlyOptions, Mission, MissionError, Timeline};
 
 use crate::args::StabilityArgs;
-use crate::input::CliError;
 use crate::input::flight::{fly_options, load_autopilot, load_mission};
+use crate::input::{CliError, ranges};
 use crate::output::Staged;
 use crate::output::outdir;
 use crate::output::progress::Progress;
@@ -26,6 +26,12 @@ use crate::report::{Report, Section, Table};
 const DEFAULT_PRESET: &str = "voyager-1973";
 
 pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
+    ranges::modes(
+        args.modes,
+        ranges::CLOSED_LOOP_MAX_MODES,
+        "each output time is a closed-loop eigenproblem whose cost grows as the cube of the modes",
+    )?;
+    crate::input::output_dir("--out", &args.out)?;
     let fly = fly_options(&args.step, args.modes)?;
     let mission = load_mission(
         args.mission.as_deref(),
@@ -39,10 +45,13 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
         &mission,
     )?;
     let Some(autopilot) = autopilot else {
-        return Err(CliError::Mission(MissionError::File {
+        return Err(CliError::Mission(MissionError::At {
             file: mission.source.clone(),
-            problem: "no [autopilot] table: the closed-loop analysis needs the autopilot's gains \
-                      (docs/mission-file.md)"
+            line: 1,
+            column: 1,
+            field: "autopilot".into(),
+            problem: "missing: the file has no [autopilot] table, and the closed-loop analysis needs the \
+                      autopilot's gains (docs/mission-file.md)"
                 .into(),
         }));
     };
@@ -133,8 +142,9 @@ pub struct ManeuverStability {
     pub skipped_points: usize,
     pub skipped_reason: Option<String>,
     /// The largest real part of any closed-loop pole, and when (s from ignition).
-    pub max_real_part_1_s: f64,
-    pub max_real_part_t_s: f64,
+    /// `None` when no point of the maneuver was analysed.
+    pub max_real_part_1_s: Option<f64>,
+    pub max_real_part_t_s: Option<f64>,
     pub min_gain_margin_db: Option<f64>,
     pub min_gain_margin_omega_rad_s: Option<f64>,
     pub min_gain_margin_t_s: Option<f64>,
@@ -191,8 +201,8 @@ pub fn summaries(mission: &Mission, result: &StabilitySweep) -> Vec<ManeuverStab
                 skipped_reason: skipped.first().map(|p| p.reason.clone()),
                 unstable_points: points.iter().filter(|p| !p.analysis.stable).count(),
                 low_damping_points: points.iter().filter(|p| p.low_slosh_damping).count(),
-                max_real_part_1_s: worst_real.map_or(f64::NAN, |p| p.analysis.max_real_part_1_s),
-                max_real_part_t_s: worst_real.map_or(f64::NAN, |p| p.t_s),
+                max_real_part_1_s: worst_real.map(|p| p.analysis.max_real_part_1_s),
+                max_real_part_t_s: worst_real.map(|p| p.t_s),
                 min_gain_margin_db: gm.map(|g| g.1.margin),
                 min_gain_margin_omega_rad_s: gm.map(|g| g.1.omega_rad_s),
                 min_gain_margin_t_s: gm.map(|g| g.0.t_s),
@@ -439,12 +449,15 @@ pub fn section(
         rows: summaries
             .iter()
             .map(|s| {
+                if s.points == 0 {
+                    return not_analysed_row(s);
+                }
                 vec![
                     s.maneuver.clone(),
                     s.points.to_string(),
                     s.unstable_points.to_string(),
                     s.low_damping_points.to_string(),
-                    format!("{:.4}", s.max_real_part_1_s),
+                    cell(s.max_real_part_1_s, 4),
                     format!(
                         "{} @ {}, {}",
                         cell(s.min_gain_margin_db, 2),
@@ -479,6 +492,20 @@ pub fn section(
         })
         .collect();
     section
+}
+
+/// The row of a maneuver with no analysed point: why, in place of the numbers.
+fn not_analysed_row(s: &ManeuverStability) -> Vec<String> {
+    let why = s.skipped_reason.as_deref().unwrap_or("no output times");
+    let mut row = vec![
+        s.maneuver.clone(),
+        "0".into(),
+        "-".into(),
+        "-".into(),
+        format!("not analysed: {why}"),
+    ];
+    row.resize(9, "-".into());
+    row
 }
 
 fn print_summary(
@@ -531,7 +558,8 @@ fn print_summary(
         writeln!(
             out,
             "  {:<12} {verdict}, max Re {:.4} 1/s",
-            s.maneuver, s.max_real_part_1_s
+            s.maneuver,
+            cell(s.max_real_part_1_s, 4)
         )?;
         writeln!(
             out,

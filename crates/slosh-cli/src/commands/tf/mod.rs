@@ -21,7 +21,7 @@ use crate::args::{InputKind, TfArgs};
 use crate::commands::tf::plots::{BodePair, bode_figures};
 use crate::input::damping::modal_damping;
 use crate::input::tank::{ResolvedTank, resolve_model};
-use crate::input::{CliError, dimensionless, quantity};
+use crate::input::{CliError, dimensionless, quantity, ranges};
 use crate::output::display_units::UnitSystem;
 use crate::output::outdir;
 use crate::plot;
@@ -51,16 +51,35 @@ struct Units {
 }
 
 pub fn run(args: &TfArgs) -> Result<(), CliError> {
+    ranges::modes(
+        args.tank.modes,
+        ranges::TRANSFER_MAX_MODES,
+        "poles and zeros of an N-mode transfer function cost N cubed",
+    )?;
+    if let Some(out) = &args.out {
+        crate::input::output_dir("--out", out)?;
+    }
+    let (min_tol, max_tol) = ranges::TF_TOLERANCE;
+    let tolerance = dimensionless("--tolerance", &args.tolerance)?;
+    if !(min_tol..=max_tol).contains(&tolerance) {
+        return Err(CliError::input(
+            "--tolerance",
+            &args.tolerance,
+            format!("must be between {min_tol:e} and {max_tol:e}"),
+        ));
+    }
     let (tank, model) = resolve_model(&args.tank, &args.point)?;
     let plot_units = UnitSystem::parse(&args.units)?;
     let damping = modal_damping(args.zeta.as_deref(), &model)?;
     let zeta = damping.zeta(0);
-    let tolerance = dimensionless("--tolerance", &args.tolerance)?;
+    let omegas = frequencies(args, &model)?;
     let series = if tank.true_shape {
         None
     } else {
+        // Summed for every Bode frequency (the last is the highest).
+        let max_omega = omegas[omegas.len() - 1];
         Some(
-            FluidSeries::new(tank.state, tolerance)
+            FluidSeries::new(tank.state, tolerance, max_omega)
                 .map_err(|e| CliError::input("--tolerance", &args.tolerance, e))?,
         )
     };
@@ -81,7 +100,6 @@ pub fn run(args: &TfArgs) -> Result<(), CliError> {
         units: units(excitation),
     };
     if let Some(out) = &args.out {
-        let omegas = frequencies(args, &model)?;
         outdir::write_dir(out, |dir| {
             write_files(
                 dir,
@@ -137,8 +155,30 @@ fn frequencies(args: &TfArgs, model: &MechanicalModel) -> Result<Vec<f64>, CliEr
             }
         }
     };
+    let top = ranges::TF_MAX_FREQ_OVER_OMEGA_1 * omega_1;
+    let bottom = ranges::TF_MIN_FREQ_OVER_OMEGA_1 * omega_1;
     let low = bound("--freq-min", &args.freq_min, 0.05 * omega_1)?;
-    let high = bound("--freq-max", &args.freq_max, 5.0 * omega_n)?;
+    let high = bound("--freq-max", &args.freq_max, (5.0 * omega_n).min(top))?;
+    if high > top {
+        return Err(CliError::input(
+            "--freq-max",
+            args.freq_max.as_deref().unwrap_or_default(),
+            format!(
+                "must be at most {top:.6e} rad/s, {} times the first mode's frequency",
+                ranges::TF_MAX_FREQ_OVER_OMEGA_1
+            ),
+        ));
+    }
+    if low < bottom {
+        return Err(CliError::input(
+            "--freq-min",
+            args.freq_min.as_deref().unwrap_or_default(),
+            format!(
+                "must be at least {bottom:.6e} rad/s, {:e} times the first mode's frequency",
+                ranges::TF_MIN_FREQ_OVER_OMEGA_1
+            ),
+        ));
+    }
     if high <= low {
         return Err(CliError::input(
             "--freq-max",
@@ -146,11 +186,11 @@ fn frequencies(args: &TfArgs, model: &MechanicalModel) -> Result<Vec<f64>, CliEr
             "must be above --freq-min",
         ));
     }
-    if args.points < 2 || args.points > 1_000_000 {
+    if args.points < 2 || args.points > ranges::TF_MAX_POINTS {
         return Err(CliError::input(
             "--points",
             args.points,
-            "must be between 2 and 1000000",
+            format!("must be between 2 and {}", ranges::TF_MAX_POINTS),
         ));
     }
     Ok(log_frequencies(low, high, args.points))

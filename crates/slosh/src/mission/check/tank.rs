@@ -15,22 +15,29 @@ impl Checker<'_> {
                 format!("unknown fluid '{fluid_name}' (known: {})", fluid_names()),
             )
         })?;
-        let optional = |field: &str, value: &Option<Text>, dimension| {
+        let optional = |field: &str, value: &Option<Text>, dimension, limits: &Limits| {
             value
                 .as_ref()
-                .map(|value| self.positive(field, value, dimension))
+                .map(|value| self.ranged(field, value, dimension, limits))
                 .transpose()
         };
-        let density = optional("tank.density", &tank.density, Dimension::Density)?;
+        let density = optional(
+            "tank.density",
+            &tank.density,
+            Dimension::Density,
+            &DENSITY,
+        )?;
         let surface_tension = optional(
             "tank.surface_tension",
             &tank.surface_tension,
             Dimension::SurfaceTension,
+            &SURFACE_TENSION,
         )?;
         let viscosity = optional(
             "tank.viscosity",
             &tank.viscosity,
             Dimension::KinematicViscosity,
+            &VISCOSITY,
         )?;
         let fluid = entry
             .fluid()
@@ -41,12 +48,13 @@ impl Checker<'_> {
         let volume_m3 = shape.volume_m3();
         let (load_kg, load_field, load_text) = match (&tank.load_mass, &tank.load_volume) {
             (Some(mass), None) => (
-                self.positive("tank.load_mass", mass, Dimension::Mass)?,
+                self.ranged("tank.load_mass", mass, Dimension::Mass, &LOAD_MASS)?,
                 "tank.load_mass",
                 mass,
             ),
             (None, Some(volume)) => (
-                self.positive("tank.load_volume", volume, Dimension::Volume)? * fluid.density_kg_m3,
+                self.ranged("tank.load_volume", volume, Dimension::Volume, &TANK_VOLUME)?
+                    * fluid.density_kg_m3,
                 "tank.load_volume",
                 volume,
             ),
@@ -121,8 +129,12 @@ impl Checker<'_> {
         let radius_m = shape.equivalent_cylinder().radius_m;
         let mut baffles = Vec::with_capacity(tank.baffle.len());
         for baffle in &tank.baffle {
-            let height_above_bottom_m =
-                self.positive("tank.baffle.height", &baffle.height, Dimension::Length)?;
+            let height_above_bottom_m = self.ranged(
+                "tank.baffle.height",
+                &baffle.height,
+                Dimension::Length,
+                &BAFFLE_HEIGHT,
+            )?;
             let width_m = self.positive("tank.baffle.width", &baffle.width, Dimension::Length)?;
             if width_m >= radius_m {
                 return self.error(
@@ -137,7 +149,14 @@ impl Checker<'_> {
             });
         }
         let wave_amplitude_over_radius = match &tank.wave_amplitude {
-            Some(text) => self.positive("tank.wave_amplitude", text, Dimension::Length)? / radius_m,
+            Some(text) => {
+                self.ranged(
+                    "tank.wave_amplitude",
+                    text,
+                    Dimension::Length,
+                    &WAVE_AMPLITUDE,
+                )? / radius_m
+            }
             None => DEFAULT_WAVE_AMPLITUDE_OVER_RADIUS,
         };
         Ok(DampingSpec {
@@ -150,8 +169,9 @@ impl Checker<'_> {
     fn shape(&self, shape: &Spanned<ShapeFile>) -> Result<TankShape, MissionError> {
         let span = shape.span();
         let shape = shape.get_ref();
-        let need = |value: &Option<Text>, field: &str, dimension, kind: &str| match value {
-            Some(value) => self.positive(field, value, dimension),
+        let need = |value: &Option<Text>, field: &str, dimension, limits: &Limits, kind: &str| match value
+        {
+            Some(value) => self.ranged(field, value, dimension, limits),
             None => self.error(&span, field, format!("missing for kind = \"{kind}\"")),
         };
         let forbid = |value: &Option<Text>, field: &str, kind: &str| match value {
@@ -203,13 +223,20 @@ impl Checker<'_> {
                 &shape.diameter,
                 "tank.shape.diameter",
                 Dimension::Length,
+                &TANK_DIAMETER,
                 kind,
             )
         };
         match kind {
             "equivalent_cylinder" => Ok(TankShape::EquivalentCylinder {
                 diameter_m: diameter()?,
-                volume_m3: need(&shape.volume, "tank.shape.volume", Dimension::Volume, kind)?,
+                volume_m3: need(
+                    &shape.volume,
+                    "tank.shape.volume",
+                    Dimension::Volume,
+                    &TANK_VOLUME,
+                    kind,
+                )?,
             }),
             "capsule" => {
                 let true_shape = match &shape.model {
@@ -235,6 +262,7 @@ impl Checker<'_> {
                         &shape.cylinder_length,
                         "tank.shape.cylinder_length",
                         Dimension::Length,
+                        &TANK_LENGTH,
                         kind,
                     )?,
                     true_shape,
@@ -255,7 +283,7 @@ impl Checker<'_> {
                     Some(dir) => dir.join(name),
                     None => Path::new(name).to_path_buf(),
                 };
-                let text = std::fs::read_to_string(&path).or_else(|e| {
+                let text = contour::read(&path).or_else(|e| {
                     self.error(
                         &file.span(),
                         "tank.shape.file",

@@ -1,0 +1,65 @@
+//! The accepted range of every option that sets how much work a command does, with the reason for each bound. The
+//! help texts and the user guide quote these constants; a value outside is refused at once, before any work, with
+//! one line naming the option and the range.
+//!
+//! The bounds keep each command to a few seconds on one core at its other defaults (measured with the release
+//! build); where a physical limit is tighter, it is the bound.
+
+use crate::input::CliError;
+
+/// `tank --modes`: the closed form costs microseconds a mode; the cap only bounds memory (about 0.5 s and 30 MB at
+/// the cap).
+pub const TANK_MAX_MODES: usize = slosh::analytic::MAX_MODES;
+
+/// `tf`, `pitch` and `response --modes` on a flat cylinder: the poles and zeros of an N-mode rational transfer
+/// function cost O(N³) (0.2 s at 100 modes with every file written, 5 s at 300), and no autopilot study needs more
+/// than a handful.
+pub const TRANSFER_MAX_MODES: usize = 100;
+
+/// `fly` and `stability --modes`: every output time is a closed-loop eigenproblem of the vehicle with every tank's
+/// modes, whose cost grows about as N³ per tank: the presets take 1.7 s at 3 modes, 4 s at 5 and 35 s at 10.
+pub const CLOSED_LOOP_MAX_MODES: usize = 5;
+
+/// `export basilisk --modes`, and the modes a true-shape tank can be flown with: the numerical solver's limit.
+pub const NUMERIC_MAX_MODES: usize = 50;
+
+/// `tf --points`: Bode frequencies; at 100,000 the flat cylinder's fluid series (up to about 23,000 terms at the
+/// highest --freq-max) still sums in about a second.
+pub const TF_MAX_POINTS: usize = 100_000;
+
+/// `pitch --points`.
+pub const PITCH_MAX_POINTS: usize = 100_000;
+
+/// `tf --freq-max`, as a multiple of ω₁: three decades above the first mode. The flat cylinder's fluid series must
+/// sum every pole below twice this frequency exactly (so that no omitted term resonates near a Bode frequency), and a
+/// deep tank has about 4 (ω/ω₁)² ξ₁/π of them: 23,000 at 100 ω₁.
+pub const TF_MAX_FREQ_OVER_OMEGA_1: f64 = 100.0;
+
+/// `tf --freq-min`, as a multiple of ω₁: six decades below the first mode every response is its static limit to
+/// 1e-12.
+pub const TF_MIN_FREQ_OVER_OMEGA_1: f64 = 1e-6;
+
+/// `tf --tolerance`: looser than 1e-2 is no accuracy worth stating; tighter than 1e-11 needs more than the series'
+/// 200,000 terms for a deep tank (the terms fall as n⁻³).
+pub const TF_TOLERANCE: (f64, f64) = (1e-11, 1e-2);
+
+/// `response`: output samples (--duration / --dt); about a second with every file written at 100,000 (9 s at 10⁶).
+pub const RESPONSE_MAX_SAMPLES: f64 = 1e5;
+
+/// `shape --sweep`: fills of a sweep; 100 fills of a capsule take about 4 s at the default accuracy.
+pub const SHAPE_MAX_SWEEP: usize = 100;
+
+// Contour files (`shape --contour`, a mission's `kind = "contour"`) are bounded by the library,
+// `slosh::numeric::contour::{MAX_BYTES, MAX_POINTS}`, for every reader alike.
+
+/// `--modes` within 1..=`max`, the reason quoted in the refusal.
+pub fn modes(n_modes: usize, max: usize, why: &str) -> Result<usize, CliError> {
+    if n_modes == 0 || n_modes > max {
+        return Err(CliError::input(
+            "--modes",
+            n_modes,
+            format!("must be between 1 and {max} ({why})"),
+        ));
+    }
+    Ok(n_modes)
+}
