@@ -17,7 +17,27 @@ use crate::commands::{compare, export, fly, pitch, response, shape, stability, t
 use crate::input::CliError;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and version go to stdout as clap prints them; a usage error is one line, exit 2.
+        Err(error) if !error.use_stderr() => {
+            let _ = error.print();
+            return ExitCode::SUCCESS;
+        }
+        // `slosh` alone: the help, as a reminder of the commands.
+        Err(error)
+            if error.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand =>
+        {
+            let _ = error.print();
+            return ExitCode::from(2);
+        }
+        Err(error) => {
+            let text = error.to_string();
+            let first = text.lines().next().unwrap_or("error: invalid arguments");
+            let _ = writeln!(std::io::stderr(), "{}", one_line(first));
+            return ExitCode::from(2);
+        }
+    };
     let result = match cli.command {
         Command::Tank(args) => tank::run(&args),
         Command::Fluids => tank::list_fluids(),
@@ -37,8 +57,23 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(error) => {
-            let _ = writeln!(std::io::stderr(), "error: {error}");
+            let _ = writeln!(std::io::stderr(), "error: {}", one_line(&error.to_string()));
             ExitCode::from(error.exit_code())
         }
     }
+}
+
+/// An error message as one line: a newline or other control character in a value the user gave (a name, an
+/// argument) is written escaped, so that the message is never split.
+fn one_line(message: &str) -> String {
+    message
+        .chars()
+        .flat_map(|c| {
+            if c.is_control() {
+                c.escape_default().collect::<Vec<_>>()
+            } else {
+                vec![c]
+            }
+        })
+        .collect()
 }

@@ -110,6 +110,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
         let mut result = solver
             .model(&tank, state)
             .map_err(|e| lib(arg, &text, &e))?;
+        physical(&result.model, &result.error).map_err(|why| CliError::input(arg, &text, why))?;
         if !damping.is_none() {
             let fluid_needed = damping.wall.is_some() && fluid.kinematic_viscosity_m2_s.is_none();
             if fluid_needed {
@@ -206,6 +207,47 @@ fn check_bond(args: &ShapeArgs, density: f64, accel: f64, radius_m: f64) -> Resu
         ));
     }
     Ok(())
+}
+
+/// The solver's answer as printed must be a model: every number finite, masses zero or more and adding up to the
+/// liquid. Where the discretisation cannot resolve a fill (a film far thinner than the tank is wide) it is refused
+/// rather than printed.
+fn physical(model: &MechanicalModel, error: &ModelErrors) -> Result<(), String> {
+    let m = model.liquid_mass_kg;
+    let slack = 1e-9 * m;
+    let mut numbers = vec![
+        m,
+        model.fill_height_m,
+        model.liquid_cg_from_surface_m,
+        model.fixed_mass_kg,
+        model.fixed_height_memo_from_surface_m,
+        model.fixed_inertia_kg_m2,
+        error.fixed_mass_kg,
+        error.fixed_height_memo_from_surface_m,
+        error.fixed_inertia_kg_m2,
+    ];
+    for (mode, e) in model.modes.iter().zip(&error.modes) {
+        numbers.extend([
+            mode.omega_rad_s,
+            mode.mass_kg,
+            mode.height_from_surface_m,
+            mode.wall_wave_per_displacement,
+            e.omega_rad_s,
+            e.mass_kg,
+            e.height_from_surface_m,
+            e.wall_wave_per_displacement,
+        ]);
+    }
+    let masses_ok = model.fixed_mass_kg >= -slack && model.modes.iter().all(|mode| mode.mass_kg >= -slack);
+    let total = model.fixed_mass_kg + model.slosh_mass_kg();
+    if numbers.iter().all(|x| x.is_finite()) && masses_ok && (total - m).abs() <= 1e-6 * m {
+        return Ok(());
+    }
+    Err(format!(
+        "the numerical solver gives no physical model at this fill (fill height {:e} m: non-finite numbers or \
+         negative masses); the fill is too thin for the tank's discretisation",
+        model.fill_height_m
+    ))
 }
 
 fn lib(arg: &str, value: &dyn std::fmt::Display, error: &InputError) -> CliError {
