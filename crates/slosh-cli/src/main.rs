@@ -51,8 +51,15 @@ fn main() -> ExitCode {
         Command::Stability(args) => stability::run(&args),
         Command::Export(command) => export::run(&command),
     };
+    let warnings = input::take_warnings();
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => {
+            let mut stderr = std::io::stderr().lock();
+            for warning in warnings {
+                let _ = writeln!(stderr, "warning: {warning}");
+            }
+            ExitCode::SUCCESS
+        }
         Err(CliError::Output(error)) if error.kind() == std::io::ErrorKind::BrokenPipe => {
             ExitCode::SUCCESS
         }

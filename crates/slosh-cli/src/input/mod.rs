@@ -7,6 +7,7 @@ pub mod tank;
 
 use std::fmt;
 use std::path::Path;
+use std::sync::Mutex;
 
 use slosh::InputError;
 use slosh::units::{Dimension, parse_quantity};
@@ -168,4 +169,23 @@ fn writable_parent(arg: &str, shown: &str, path: &Path) -> Result<(), CliError> 
             format!("cannot write in '{}': {e}", dir.display()),
         )),
     }
+}
+
+/// Warnings found while reading the input, held until the command has succeeded: a refused run prints its one
+/// error line and nothing else.
+static WARNINGS: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// Holds a warning for the end of a successful run.
+pub fn warn(text: impl Into<String>) {
+    if let Ok(mut warnings) = WARNINGS.lock() {
+        warnings.push(text.into());
+    }
+}
+
+/// The warnings held so far, in order.
+pub fn take_warnings() -> Vec<String> {
+    WARNINGS
+        .lock()
+        .map(|mut w| std::mem::take(&mut *w))
+        .unwrap_or_default()
 }

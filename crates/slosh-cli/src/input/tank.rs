@@ -286,7 +286,7 @@ pub fn resolve_model(
         .map_err(|e| CliError::input(resolved.fill_arg, &resolved.fill_text, e))?;
     let warnings = apply_damping(&tank.damping, &resolved, &mut model)?;
     for warning in warnings {
-        eprintln!("warning: {warning}");
+        crate::input::warn(warning);
     }
     Ok((resolved, model))
 }

@@ -6,6 +6,7 @@ mod common;
 mod coast;
 mod compare;
 mod docs;
+mod edges;
 mod export;
 mod fly;
 mod pitch;

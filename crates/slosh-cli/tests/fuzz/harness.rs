@@ -68,7 +68,16 @@ pub fn check(case: &Case, dir: &Path, limit: Duration) -> Result<(), String> {
         }
         other => return Err(format!("exit {other:?} (0 or 2 expected):\n{stderr}")),
     }
-    if let Some(found) = non_finite(&String::from_utf8_lossy(&stdout)) {
+    // A name the case itself gave ("nan" as a tank name) is echoed, not a number.
+    let given: Vec<String> = case
+        .args
+        .iter()
+        .chain(case.files.values())
+        .flat_map(|text| tokens(text))
+        .map(|t| t.to_ascii_lowercase())
+        .collect();
+    let echoed = |found: &str| given.contains(&found.to_ascii_lowercase());
+    if let Some(found) = non_finite(&String::from_utf8_lossy(&stdout)).filter(|f| !echoed(f)) {
         return Err(format!("stdout holds '{found}'"));
     }
     for file in files_under(dir) {
@@ -79,7 +88,7 @@ pub fn check(case: &Case, dir: &Path, limit: Duration) -> Result<(), String> {
         let Ok(text) = std::fs::read_to_string(&file) else {
             continue; // PNG and other binary files
         };
-        if let Some(found) = non_finite(&text) {
+        if let Some(found) = non_finite(&text).filter(|f| !echoed(f)) {
             return Err(format!("{} holds '{found}'", file.display()));
         }
     }
@@ -126,6 +135,13 @@ pub fn non_finite(text: &str) -> Option<String> {
         }
     }
     None
+}
+
+/// The words of a text, split as [`non_finite`] splits it.
+fn tokens(text: &str) -> Vec<&str> {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'))
+        .filter(|t| !t.is_empty())
+        .collect()
 }
 
 fn strip_base64(text: &str) -> String {
