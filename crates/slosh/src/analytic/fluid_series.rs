@@ -17,6 +17,10 @@
 //! 2. and until that static tail, estimated as n·|term_n| (the terms fall at least as n⁻², so the tail of a p-power
 //!    series is at most term_n·n/(p−1)), is below `tolerance` times the force and moment scales m and m(|B|+h).
 //!
+//! Within a relative distance δ of a pole the transfer function is ill-conditioned in s itself: rounding s² + p_n²
+//! costs about ε/δ of the value in any double-precision evaluation, so there the error is the larger of the
+//! tolerance (times m) and that rounding (times the value, which is then far above m).
+//!
 //! The series refuses when either needs more than [`MAX_TERMS`] terms (a very shallow tank, h/a ≪ 1e-4, at a tight
 //! tolerance; or an ω_max hundreds of times the first mode's). The number of terms and the tail estimate are reported.
 //!

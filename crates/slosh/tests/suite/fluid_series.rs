@@ -89,13 +89,20 @@ fn fluid_series_meets_its_tolerance_next_to_high_order_poles() {
                 let s = Complex64::new(0.0, p * (1.0 + offset));
                 let (force, moment) = series.per_acceleration(s);
                 let (force_ref, moment_ref) = direct(state, &terms, s);
+                // Within a relative distance δ of a pole the value itself is ill-conditioned: rounding s² + p_n²
+                // costs about ε/δ of it, in any double-precision evaluation. That is allowed on top of the
+                // tolerance (an omitted resonant term, the failure this guards against, is far larger).
+                let conditioning = 8.0 * f64::EPSILON / offset.abs();
+                let allowed_f = 1e-9 * m + conditioning * force.norm().min(force_ref.norm());
+                let allowed_m =
+                    1e-9 * moment_scale + conditioning * moment.norm().min(moment_ref.norm());
                 assert!(
-                    (force - force_ref).norm() < 1e-9 * m,
+                    (force - force_ref).norm() < allowed_f,
                     "h/a={h_over_a} pole {} offset {offset}: F {force} vs {force_ref}",
                     n + 1
                 );
                 assert!(
-                    (moment - moment_ref).norm() < 1e-9 * moment_scale,
+                    (moment - moment_ref).norm() < allowed_m,
                     "h/a={h_over_a} pole {} offset {offset}: M {moment} vs {moment_ref}",
                     n + 1
                 );
