@@ -7,6 +7,7 @@ mod cylinder_reference;
 mod damping;
 mod dynamic_similarity;
 mod fluid_series;
+mod full_tank;
 mod memo_example;
 mod mission;
 mod numeric;
