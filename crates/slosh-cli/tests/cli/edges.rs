@@ -16,7 +16,16 @@ fn mission_with(name: &str, from: &str, to: &str) -> std::path::PathBuf {
     dir
 }
 
-const CYLINDER: &[&str] = &["--diameter", "1m", "--depth", "1m", "--accel", "1g", "--fluid", "water"];
+const CYLINDER: &[&str] = &[
+    "--diameter",
+    "1m",
+    "--depth",
+    "1m",
+    "--accel",
+    "1g",
+    "--fluid",
+    "water",
+];
 
 fn with<'a>(head: &[&'a str], tail: &[&'a str]) -> Vec<&'a str> {
     head.iter().chain(CYLINDER).chain(tail).copied().collect()
@@ -28,21 +37,57 @@ fn modes_beyond_each_commands_range_are_refused_at_once() {
         (with(&["tf"], &["--modes", "101"]), "between 1 and 100"),
         (with(&["tf"], &["--modes", "100000"]), "between 1 and 100"),
         (
-            with(&["pitch"], &["--modes", "100000", "--pivot-above-bottom", "0m", "--field", "thrust"]),
+            with(
+                &["pitch"],
+                &[
+                    "--modes",
+                    "100000",
+                    "--pivot-above-bottom",
+                    "0m",
+                    "--field",
+                    "thrust",
+                ],
+            ),
             "between 1 and 100",
         ),
-        (with(&["response"], &["--modes", "101", "--motion", "step:0.01g"]), "between 1 and 100"),
-        (with(&["tank"], &["--modes", "100001"]), "between 1 and 100000"),
+        (
+            with(&["response"], &["--modes", "101", "--motion", "step:0.01g"]),
+            "between 1 and 100",
+        ),
+        (
+            with(&["tank"], &["--modes", "100001"]),
+            "between 1 and 100000",
+        ),
         (vec!["stability", "--modes", "6"], "between 1 and 5"),
         (vec!["stability", "--modes", "50"], "between 1 and 5"),
         (
-            vec!["export", "basilisk", "--preset", "voyager-1973", "--out", "b.json", "--modes", "51"],
+            vec![
+                "export",
+                "basilisk",
+                "--preset",
+                "voyager-1973",
+                "--out",
+                "b.json",
+                "--modes",
+                "51",
+            ],
             "between 1 and 50",
         ),
         (
             vec![
-                "shape", "--tank", "sphere", "--diameter", "1m", "--fill-height", "0.5m", "--accel", "1g",
-                "--fluid", "water", "--modes", "51",
+                "shape",
+                "--tank",
+                "sphere",
+                "--diameter",
+                "1m",
+                "--fill-height",
+                "0.5m",
+                "--accel",
+                "1g",
+                "--fluid",
+                "water",
+                "--modes",
+                "51",
             ],
             "between 1 and 50",
         ),
@@ -64,25 +109,57 @@ fn modes_beyond_each_commands_range_are_refused_at_once() {
 #[test]
 fn tf_frequency_points_and_tolerance_ranges() {
     let cases: Vec<(Vec<&str>, &str, &str)> = vec![
-        (with(&["tf"], &["--freq-max", "1000rad/s"]), "--freq-max", "100 times the first mode"),
-        (with(&["tf"], &["--freq-min", "1e-9rad/s"]), "--freq-min", "1e-6 times"),
-        (with(&["tf"], &["--points", "1000000"]), "--points", "between 2 and 100000"),
-        (with(&["tf"], &["--tolerance", "1e-15"]), "--tolerance", "between 1e-11 and 1e-2"),
-        (with(&["tf"], &["--tolerance", "0.5"]), "--tolerance", "between 1e-11 and 1e-2"),
+        (
+            with(&["tf"], &["--freq-max", "1000rad/s"]),
+            "--freq-max",
+            "100 times the first mode",
+        ),
+        (
+            with(&["tf"], &["--freq-min", "1e-9rad/s"]),
+            "--freq-min",
+            "1e-6 times",
+        ),
+        (
+            with(&["tf"], &["--points", "1000000"]),
+            "--points",
+            "between 2 and 100000",
+        ),
+        (
+            with(&["tf"], &["--tolerance", "1e-15"]),
+            "--tolerance",
+            "between 1e-11 and 1e-2",
+        ),
+        (
+            with(&["tf"], &["--tolerance", "0.5"]),
+            "--tolerance",
+            "between 1e-11 and 1e-2",
+        ),
     ];
     for (args, option, says) in cases {
         refused(&slosh(&args), &[option, says]);
     }
     // At the top of the range the command answers, with the series summed past it.
     let out = slosh(&with(&["tf"], &["--freq-max", "600rad/s", "--json"]));
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
 fn response_samples_are_bounded() {
     let out = slosh(&with(
         &["response"],
-        &["--motion", "step:0.01g", "--duration", "1000s", "--dt", "1ms"],
+        &[
+            "--motion",
+            "step:0.01g",
+            "--duration",
+            "1000s",
+            "--dt",
+            "1ms",
+        ],
     ));
     refused(&out, &["--dt", "1.000e6 samples", "at most 1e5"]);
 }
@@ -90,16 +167,44 @@ fn response_samples_are_bounded() {
 #[test]
 fn shape_refuses_bond_number_at_or_below_10_as_tank_does() {
     let accel = "1e-6g";
-    let tank = slosh(&["tank", "--diameter", "1m", "--depth", "0.5m", "--accel", accel, "--fluid", "water"]);
+    let tank = slosh(&[
+        "tank",
+        "--diameter",
+        "1m",
+        "--depth",
+        "0.5m",
+        "--accel",
+        accel,
+        "--fluid",
+        "water",
+    ]);
     refused(&tank, &["--accel", "Bond number"]);
     let shape = slosh(&[
-        "shape", "--tank", "sphere", "--diameter", "1m", "--fill-height", "0.5m", "--accel", accel, "--fluid",
+        "shape",
+        "--tank",
+        "sphere",
+        "--diameter",
+        "1m",
+        "--fill-height",
+        "0.5m",
+        "--accel",
+        accel,
+        "--fluid",
         "water",
     ]);
     refused(&shape, &["--accel", "Bond number"]);
     // Without a fluid the surface tension is needed for the same check.
     let shape = slosh(&[
-        "shape", "--tank", "sphere", "--diameter", "1m", "--fill-height", "0.5m", "--accel", "1g", "--density",
+        "shape",
+        "--tank",
+        "sphere",
+        "--diameter",
+        "1m",
+        "--fill-height",
+        "0.5m",
+        "--accel",
+        "1g",
+        "--density",
         "1000kg/m3",
     ]);
     refused(&shape, &["--surface-tension", "missing"]);
@@ -116,11 +221,26 @@ fn contour_comments_before_the_header_and_rounded_axis_radii_are_accepted() {
     let out = slosh_in(
         &dir,
         &[
-            "shape", "--tank", "contour", "--contour", "c.csv", "--fill-height", "0.5m", "--accel", "1g",
-            "--fluid", "water", "--json",
+            "shape",
+            "--tank",
+            "contour",
+            "--contour",
+            "c.csv",
+            "--fill-height",
+            "0.5m",
+            "--accel",
+            "1g",
+            "--fluid",
+            "water",
+            "--json",
         ],
     );
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -132,8 +252,17 @@ fn contour_file_too_large_is_refused_by_size_at_once() {
     let out = slosh_in(
         &dir,
         &[
-            "shape", "--tank", "contour", "--contour", "c.csv", "--fill-height", "0.5m", "--accel", "1g",
-            "--fluid", "water",
+            "shape",
+            "--tank",
+            "contour",
+            "--contour",
+            "c.csv",
+            "--fill-height",
+            "0.5m",
+            "--accel",
+            "1g",
+            "--fluid",
+            "water",
         ],
     );
     refused(&out, &["--contour", "bytes", "at most"]);
@@ -151,9 +280,24 @@ fn non_utf8_mission_file_is_located() {
 #[test]
 fn quantities_outside_any_physical_range_are_refused_where_written() {
     let cases = [
-        ("thrust", "thrust = \"10500lbf\"", "thrust = \"1e308N\"", "engine.thrust"),
-        ("position", "x = \"36in\"", "x = \"1e308m\"", "tank.position.x"),
-        ("mass", "mass = \"3000lbm\"", "mass = \"1e300kg\"", "vehicle.mass_item.mass"),
+        (
+            "thrust",
+            "thrust = \"10500lbf\"",
+            "thrust = \"1e308N\"",
+            "engine.thrust",
+        ),
+        (
+            "position",
+            "x = \"36in\"",
+            "x = \"1e308m\"",
+            "tank.position.x",
+        ),
+        (
+            "mass",
+            "mass = \"3000lbm\"",
+            "mass = \"1e300kg\"",
+            "vehicle.mass_item.mass",
+        ),
     ];
     for (name, from, to, field) in cases {
         let dir = mission_with(name, from, to);
@@ -168,9 +312,19 @@ fn quantities_outside_any_physical_range_are_refused_where_written() {
 fn long_and_multi_line_names_are_refused_where_written_on_one_line() {
     let long = format!("name = \"{}\"", "m".repeat(250));
     let dir = mission_with("long-name", "name = \"midcourse\"", &long);
-    refused(&slosh_in(&dir, &["fly", "m.toml", "--out", "o"]), &["m.toml:", "maneuver.name", "at most 64"]);
-    let dir = mission_with("newline-name", "name = \"midcourse\"", "name = \"mid\\ncourse\"");
-    refused(&slosh_in(&dir, &["fly", "m.toml", "--out", "o"]), &["maneuver.name", "control character"]);
+    refused(
+        &slosh_in(&dir, &["fly", "m.toml", "--out", "o"]),
+        &["m.toml:", "maneuver.name", "at most 64"],
+    );
+    let dir = mission_with(
+        "newline-name",
+        "name = \"midcourse\"",
+        "name = \"mid\\ncourse\"",
+    );
+    refused(
+        &slosh_in(&dir, &["fly", "m.toml", "--out", "o"]),
+        &["maneuver.name", "control character"],
+    );
 }
 
 #[test]
@@ -188,7 +342,10 @@ fn stability_without_an_autopilot_is_located() {
     let cut = text.find("[autopilot]").unwrap();
     let dir = scratch("no-autopilot");
     std::fs::write(dir.join("m.toml"), &text[..cut]).unwrap();
-    refused(&slosh_in(&dir, &["stability", "m.toml", "--out", "o"]), &["m.toml:1:1: autopilot: missing"]);
+    refused(
+        &slosh_in(&dir, &["stability", "m.toml", "--out", "o"]),
+        &["m.toml:1:1: autopilot: missing"],
+    );
 }
 
 #[test]
@@ -199,14 +356,36 @@ fn an_output_path_that_cannot_be_written_is_refused_before_the_work() {
         &["fly", "--out", "taken"][..],
         &["stability", "--out", "taken"],
         &["compare", "--out", "taken"],
-        &["tf", "--diameter", "1m", "--depth", "1m", "--accel", "1g", "--fluid", "water", "--out", "taken"],
+        &[
+            "tf",
+            "--diameter",
+            "1m",
+            "--depth",
+            "1m",
+            "--accel",
+            "1g",
+            "--fluid",
+            "water",
+            "--out",
+            "taken",
+        ],
         &["fly", "--out", "taken/inside"],
     ] {
         let out = slosh_in(&dir, args);
         refused(&out, &["--out", "taken"]);
     }
     std::fs::create_dir(dir.join("a-dir")).unwrap();
-    let out = slosh_in(&dir, &["export", "basilisk", "--preset", "voyager-1973", "--out", "a-dir"]);
+    let out = slosh_in(
+        &dir,
+        &[
+            "export",
+            "basilisk",
+            "--preset",
+            "voyager-1973",
+            "--out",
+            "a-dir",
+        ],
+    );
     refused(&out, &["--out", "is a directory"]);
 }
 
@@ -214,11 +393,30 @@ fn an_output_path_that_cannot_be_written_is_refused_before_the_work() {
 fn stability_report_says_why_a_maneuver_was_not_analysed() {
     let dir = scratch("cruise");
     for command in ["fly", "stability"] {
-        let out = slosh_in(&dir, &[command, "--preset", "voyager-1973-cruise", "--out", command, "--step", "5s"]);
-        assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+        let out = slosh_in(
+            &dir,
+            &[
+                command,
+                "--preset",
+                "voyager-1973-cruise",
+                "--out",
+                command,
+                "--step",
+                "5s",
+            ],
+        );
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let html = std::fs::read_to_string(dir.join(command).join("report.html")).unwrap();
         assert!(html.contains("not analysed: coast"), "{command}");
-        assert!(!html.contains("NaN") && !html.contains("none @ none"), "{command}");
+        assert!(
+            !html.contains("NaN") && !html.contains("none @ none"),
+            "{command}"
+        );
     }
 }
 
@@ -226,14 +424,28 @@ fn stability_report_says_why_a_maneuver_was_not_analysed() {
 fn warnings_are_held_back_when_the_run_is_refused() {
     // Both damping warnings (a large, shallow tank) and a bad --points: only the error is printed.
     let out = slosh(&[
-        "tf", "--diameter", "9m", "--liquid-volume", "0.3m3", "--accel", "0.8g", "--fluid", "a50", "--damping",
-        "smooth-wall", "--points", "0",
+        "tf",
+        "--diameter",
+        "9m",
+        "--liquid-volume",
+        "0.3m3",
+        "--accel",
+        "0.8g",
+        "--fluid",
+        "a50",
+        "--damping",
+        "smooth-wall",
+        "--points",
+        "0",
     ]);
     refused(&out, &["--points"]);
 }
 
 #[test]
 fn usage_errors_are_one_line() {
-    refused(&slosh(&["tank", "--modes", "18446744073709551616"]), &["--modes"]);
+    refused(
+        &slosh(&["tank", "--modes", "18446744073709551616"]),
+        &["--modes"],
+    );
     refused(&slosh(&["fly", "--no-such-option"]), &["--no-such-option"]);
 }

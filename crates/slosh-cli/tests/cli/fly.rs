@@ -409,15 +409,10 @@ fn outputs_are_replaced_whole_or_not_at_all() {
     );
     assert_eq!(entries(&dir), ["bad.toml", "good.toml", "res"]);
 
-    // Output that cannot be written (the parent is a file): exit 1, nothing left.
+    // Output that cannot be written (the parent is a file): refused before the flight, exit 2, nothing left.
     std::fs::write(dir.join("file"), "").unwrap();
     let out = slosh_in(&dir, &["fly", "good.toml", "--out", "file/res"]);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    refused(&out, &["--out", "file/res"]);
     assert_eq!(entries(&dir), ["bad.toml", "file", "good.toml", "res"]);
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -214,7 +214,7 @@ fn report_renders_every_figure_in_headless_chromium() {
     );
 }
 
-/// Output that cannot be committed is an error (exit 1, never a panic's 101) and leaves no staging directory behind.
+/// Output that cannot be written is refused before the work (exit 2, never a panic's 101) and leaves nothing behind.
 #[test]
 fn report_into_an_impossible_place_fails_cleanly() {
     let root = tempfile::tempdir().unwrap();
@@ -226,9 +226,13 @@ fn report_into_an_impossible_place_fails_cleanly() {
         .arg(&blocker)
         .output()
         .expect("run slosh");
-    assert_eq!(run.status.code(), Some(1), "{run:?}");
+    // Checked before the flight: an input error naming the path (exit 2), not a write error after the work.
+    assert_eq!(run.status.code(), Some(2), "{run:?}");
     let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(stderr.starts_with("error: writing output:"), "{stderr}");
+    assert!(
+        stderr.starts_with("error: --out") && stderr.contains("is a file"),
+        "{stderr}"
+    );
     let left: Vec<_> = std::fs::read_dir(root.path()).unwrap().collect();
     assert_eq!(left.len(), 1, "only the blocking file remains");
 }

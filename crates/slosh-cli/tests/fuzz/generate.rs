@@ -44,8 +44,25 @@ impl Rng {
 
 /// Values that have broken parsers and models before: extremes, non-numbers, wrong units, text that is not one line.
 const AWKWARD: &[&str] = &[
-    "0", "-0", "-1", "1", "nan", "inf", "-inf", "", " ", "1e308", "1e-308", "1e400", "abc", "1\n2", "∞", "0x10",
-    "1e-17", "-1e-300", "9999999999999999999999",
+    "0",
+    "-0",
+    "-1",
+    "1",
+    "nan",
+    "inf",
+    "-inf",
+    "",
+    " ",
+    "1e308",
+    "1e-308",
+    "1e400",
+    "abc",
+    "1\n2",
+    "∞",
+    "0x10",
+    "1e-17",
+    "-1e-300",
+    "9999999999999999999999",
 ];
 
 /// A number with `unit`, at an extreme or ordinary magnitude, sometimes negative or without its unit.
@@ -57,7 +74,10 @@ fn quantity(rng: &mut Rng, unit: &str) -> String {
     let sign = if rng.chance(0.1) { "-" } else { "" };
     let unit = if rng.chance(0.05) { "" } else { unit };
     match rng.below(4) {
-        0 => format!("{sign}{}{unit}", rng.pick(&["1e308", "1e-308", "3e-17", "1e-9", "1e9"])),
+        0 => format!(
+            "{sign}{}{unit}",
+            rng.pick(&["1e308", "1e-308", "3e-17", "1e-9", "1e9"])
+        ),
         _ => format!("{sign}{value:e}{unit}"),
     }
 }
@@ -73,7 +93,19 @@ fn value(rng: &mut Rng, ordinary: &str, unit: &str) -> String {
 
 fn count(rng: &mut Rng, ordinary: usize) -> String {
     if rng.chance(0.2) {
-        rng.pick(&["0", "1", "2", "6", "51", "101", "100000", "18446744073709551616", "-3", "x"]).to_string()
+        rng.pick(&[
+            "0",
+            "1",
+            "2",
+            "6",
+            "51",
+            "101",
+            "100000",
+            "18446744073709551616",
+            "-3",
+            "x",
+        ])
+        .to_string()
     } else {
         ordinary.to_string()
     }
@@ -95,17 +127,27 @@ fn tank_options(rng: &mut Rng) -> Vec<String> {
     }
     let accel = format!("{:.4}g", rng.magnitude(-2.0, 1.0));
     args.extend(["--accel".into(), value(rng, &accel, "g")]);
-    args.extend(["--fluid".into(), rng.pick(&["water", "n2o4", "a50", "lox", "nope"]).to_string()]);
+    args.extend([
+        "--fluid".into(),
+        rng.pick(&["water", "n2o4", "a50", "lox", "nope"])
+            .to_string(),
+    ]);
     let modes = 1 + rng.below(4);
     args.extend(["--modes".into(), count(rng, modes)]);
     if rng.chance(0.2) {
         args.extend(["--surface-tension".into(), quantity(rng, "N/m")]);
     }
     if rng.chance(0.2) {
-        args.extend(["--damping".into(), rng.pick(&["smooth-wall", "stephens", "none"]).to_string()]);
+        args.extend([
+            "--damping".into(),
+            rng.pick(&["smooth-wall", "stephens", "none"]).to_string(),
+        ]);
     }
     if rng.chance(0.15) {
-        args.extend(["--baffle".into(), format!("{}:{}", quantity(rng, "m"), quantity(rng, "m"))]);
+        args.extend([
+            "--baffle".into(),
+            format!("{}:{}", quantity(rng, "m"), quantity(rng, "m")),
+        ]);
     }
     args
 }
@@ -126,7 +168,12 @@ fn command_line(rng: &mut Rng) -> Case {
         1 => {
             args.push("tf".into());
             args.extend(tank_options(rng));
-            args.extend(["--points".into(), count(rng, 200), "--out".into(), "out".into()]);
+            args.extend([
+                "--points".into(),
+                count(rng, 200),
+                "--out".into(),
+                "out".into(),
+            ]);
             if rng.chance(0.3) {
                 args.extend(["--freq-max".into(), quantity(rng, "rad/s")]);
             }
@@ -138,12 +185,23 @@ fn command_line(rng: &mut Rng) -> Case {
             args.push("response".into());
             args.extend(tank_options(rng));
             let motion = match rng.below(3) {
-                0 => format!("sine:{}:{}", value(rng, "1cm", "m"), value(rng, "0.2Hz", "Hz")),
+                0 => format!(
+                    "sine:{}:{}",
+                    value(rng, "1cm", "m"),
+                    value(rng, "0.2Hz", "Hz")
+                ),
                 1 => format!("step:{}", value(rng, "0.01g", "g")),
-                _ => rng.pick(&["sine:1cm", "csv:missing.csv", "ramp:1", ""]).to_string(),
+                _ => rng
+                    .pick(&["sine:1cm", "csv:missing.csv", "ramp:1", ""])
+                    .to_string(),
             };
             args.extend(["--motion".into(), motion]);
-            args.extend(["--duration".into(), value(rng, "10s", "s"), "--dt".into(), value(rng, "0.1s", "s")]);
+            args.extend([
+                "--duration".into(),
+                value(rng, "10s", "s"),
+                "--dt".into(),
+                value(rng, "0.1s", "s"),
+            ]);
             args.extend(["--out".into(), "out".into()]);
         }
         3 => {
@@ -156,7 +214,12 @@ fn command_line(rng: &mut Rng) -> Case {
         _ => {
             args.push("shape".into());
             let kind = *rng.pick(&["sphere", "capsule", "cylinder", "frustum"]);
-            args.extend(["--tank".into(), kind.into(), "--diameter".into(), value(rng, "1m", "m")]);
+            args.extend([
+                "--tank".into(),
+                kind.into(),
+                "--diameter".into(),
+                value(rng, "1m", "m"),
+            ]);
             if kind != "sphere" {
                 args.extend(["--length".into(), value(rng, "0.5m", "m")]);
             }
@@ -164,15 +227,34 @@ fn command_line(rng: &mut Rng) -> Case {
                 args.extend(["--top-diameter".into(), value(rng, "0.5m", "m")]);
             }
             if kind == "cylinder" && rng.chance(0.5) {
-                args.extend(["--bottom".into(), rng.pick(&["hemispherical", "ellipsoidal:0.2m", "torispherical:1m:0.1m", "ellipsoidal:1e308m"]).to_string()]);
+                args.extend([
+                    "--bottom".into(),
+                    rng.pick(&[
+                        "hemispherical",
+                        "ellipsoidal:0.2m",
+                        "torispherical:1m:0.1m",
+                        "ellipsoidal:1e308m",
+                    ])
+                    .to_string(),
+                ]);
             }
             if rng.chance(0.3) {
                 args.extend(["--sweep".into(), count(rng, 3)]);
             } else {
                 args.extend(["--fill-height".into(), value(rng, "0.4m", "m")]);
             }
-            args.extend(["--accel".into(), value(rng, "1g", "g"), "--fluid".into(), "water".into()]);
-            args.extend(["--modes".into(), count(rng, 2), "--out".into(), "out".into()]);
+            args.extend([
+                "--accel".into(),
+                value(rng, "1g", "g"),
+                "--fluid".into(),
+                "water".into(),
+            ]);
+            args.extend([
+                "--modes".into(),
+                count(rng, 2),
+                "--out".into(),
+                "out".into(),
+            ]);
         }
     }
     Case {
@@ -221,10 +303,16 @@ fn replace_a_value(rng: &mut Rng, line: &str) -> String {
     let pair = rng.below(quotes.len() / 2);
     let (open, close) = (quotes[2 * pair], quotes[2 * pair + 1]);
     let old = &line[open + 1..close];
-    let unit: String = old.chars().skip_while(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | 'e' | '+')).collect();
+    let unit: String = old
+        .chars()
+        .skip_while(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | 'e' | '+'))
+        .collect();
     let new = match rng.below(3) {
         0 => quantity(rng, &unit),
-        1 => format!("{}{unit}", rng.pick(&["1e308", "1e-308", "0", "-1", "3e-17", "1e-6", "1e6"])),
+        1 => format!(
+            "{}{unit}",
+            rng.pick(&["1e308", "1e-308", "0", "-1", "3e-17", "1e-6", "1e6"])
+        ),
         _ => {
             let long = "x".repeat(250);
             let options = [long.as_str(), "a\\nb", "", "é", "nan", "none"];
@@ -240,7 +328,9 @@ fn mission(rng: &mut Rng, seeds: &[String]) -> Case {
     let mut args: Vec<String> = match rng.below(4) {
         0 | 1 => strings(&["fly", "m.toml", "--out", "out", "--step", "20s"]),
         2 => strings(&["stability", "m.toml", "--out", "out", "--step", "40s"]),
-        _ => strings(&["export", "basilisk", "m.toml", "--out", "b.json", "--step", "40s"]),
+        _ => strings(&[
+            "export", "basilisk", "m.toml", "--out", "b.json", "--step", "40s",
+        ]),
     };
     if rng.chance(0.15) {
         args.extend(["--modes".into(), count(rng, 2)]);
@@ -262,7 +352,11 @@ pub fn contour_text(rng: &mut Rng) -> String {
     }
     let n = 2 + rng.below(10);
     let mut z = 0.0;
-    let scale = if rng.chance(0.1) { rng.magnitude(-6.0, 6.0) } else { 1.0 };
+    let scale = if rng.chance(0.1) {
+        rng.magnitude(-6.0, 6.0)
+    } else {
+        1.0
+    };
     for k in 0..n {
         let r = if k == 0 || k + 1 == n {
             *rng.pick(&[0.0, 0.0, 3e-17, 0.5])
@@ -270,7 +364,8 @@ pub fn contour_text(rng: &mut Rng) -> String {
             rng.magnitude(-2.0, 0.3)
         };
         let line = if rng.chance(0.05) {
-            rng.pick(&["nan,1", "1,-1", "1e308,1", "0,1e-300", "x,y", "1;2", "-5,1"]).to_string()
+            rng.pick(&["nan,1", "1,-1", "1e308,1", "0,1e-300", "x,y", "1;2", "-5,1"])
+                .to_string()
         } else {
             format!("{},{}", z * scale, r * scale)
         };
@@ -288,7 +383,9 @@ fn contour(rng: &mut Rng) -> Case {
         1 => args.extend(["--liquid-volume".into(), value(rng, "0.1m3", "m3")]),
         _ => args.extend(["--sweep".into(), "3".into()]),
     }
-    args.extend(strings(&["--accel", "1g", "--fluid", "water", "--out", "out", "--json"]));
+    args.extend(strings(&[
+        "--accel", "1g", "--fluid", "water", "--out", "out", "--json",
+    ]));
     let mut files = BTreeMap::new();
     files.insert("c.csv".to_string(), contour_text(rng));
     Case { args, files }

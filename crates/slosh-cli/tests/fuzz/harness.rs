@@ -165,5 +165,8 @@ fn the_scan_finds_what_it_must() {
     assert!(non_finite("<td>-inf</td>").is_some());
     assert_eq!(non_finite("\"x\": inf}"), Some("inf".into()));
     assert_eq!(non_finite("information, infinite, nano, s -> inf"), None);
-    assert_eq!(non_finite("src=\"data:image/png;base64,AB/NaN/+inf=\" ok"), None);
+    assert_eq!(
+        non_finite("src=\"data:image/png;base64,AB/NaN/+inf=\" ok"),
+        None
+    );
 }

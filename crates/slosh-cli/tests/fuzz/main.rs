@@ -41,11 +41,19 @@ fn run_all(label: &str, cases: impl IntoIterator<Item = (String, Case)>) {
             let _ = std::fs::create_dir_all(&failures_dir);
             let saved = failures_dir.join(format!("{name}.json"));
             let _ = std::fs::write(&saved, &json);
-            failures.push(format!("{name}: {why}\n  case (saved as {}): {json}", saved.display()));
+            failures.push(format!(
+                "{name}: {why}\n  case (saved as {}): {json}",
+                saved.display()
+            ));
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(failures.is_empty(), "{} failing case(s):\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failing case(s):\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 fn strings(items: &[&str]) -> Vec<String> {
@@ -72,7 +80,11 @@ fn mission_seeds() -> Vec<String> {
     slosh::mission::presets()
         .iter()
         .map(|p| p.toml.to_string())
-        .chain(files_in(&corpus_dir(), "toml").into_iter().map(|(_, text)| text))
+        .chain(
+            files_in(&corpus_dir(), "toml")
+                .into_iter()
+                .map(|(_, text)| text),
+        )
         .collect()
 }
 
@@ -82,27 +94,67 @@ fn every_preset_and_corpus_file_writes_only_finite_numbers() {
     for preset in slosh::mission::presets() {
         let name = preset.name;
         let mission = preset.mission().unwrap();
-        let burn = mission.maneuvers.iter().find(|m| m.burn().is_some()).unwrap();
+        let burn = mission
+            .maneuvers
+            .iter()
+            .find(|m| m.burn().is_some())
+            .unwrap();
         let tank = &mission.tanks[0];
         let runs: [Vec<String>; 5] = [
             strings(&["fly", "--preset", name, "--out", "out", "--step", "5s"]),
-            strings(&["stability", "--preset", name, "--out", "out", "--step", "20s"]),
-            strings(&["export", "basilisk", "--preset", name, "--out", "b.json", "--step", "20s"]),
+            strings(&[
+                "stability",
+                "--preset",
+                name,
+                "--out",
+                "out",
+                "--step",
+                "20s",
+            ]),
+            strings(&[
+                "export", "basilisk", "--preset", name, "--out", "b.json", "--step", "20s",
+            ]),
             [
-                "tf", "--preset", name, "--maneuver", &burn.name, "--tank", &tank.name, "--at", "10s", "--out",
+                "tf",
+                "--preset",
+                name,
+                "--maneuver",
+                &burn.name,
+                "--tank",
+                &tank.name,
+                "--at",
+                "10s",
+                "--out",
                 "out",
             ]
             .map(String::from)
             .to_vec(),
             [
-                "response", "--preset", name, "--maneuver", &burn.name, "--tank", &tank.name, "--at", "10s",
-                "--motion", "sine:1cm:0.2Hz", "--out", "out",
+                "response",
+                "--preset",
+                name,
+                "--maneuver",
+                &burn.name,
+                "--tank",
+                &tank.name,
+                "--at",
+                "10s",
+                "--motion",
+                "sine:1cm:0.2Hz",
+                "--out",
+                "out",
             ]
             .map(String::from)
             .to_vec(),
         ];
         for (k, args) in runs.into_iter().enumerate() {
-            cases.push((format!("preset-{name}-{k}"), Case { args, files: Default::default() }));
+            cases.push((
+                format!("preset-{name}-{k}"),
+                Case {
+                    args,
+                    files: Default::default(),
+                },
+            ));
         }
     }
     let contour = files_in(&corpus_dir(), "csv");
@@ -112,7 +164,10 @@ fn every_preset_and_corpus_file_writes_only_finite_numbers() {
         files.insert("c.csv".to_string(), contour[0].1.clone());
         cases.push((
             format!("corpus-{name}"),
-            Case { args: strings(&["fly", "m.toml", "--out", "out", "--step", "5s"]), files },
+            Case {
+                args: strings(&["fly", "m.toml", "--out", "out", "--step", "5s"]),
+                files,
+            },
         ));
     }
     for (name, text) in contour {
@@ -122,8 +177,19 @@ fn every_preset_and_corpus_file_writes_only_finite_numbers() {
             format!("corpus-{name}"),
             Case {
                 args: strings(&[
-                    "shape", "--tank", "contour", "--contour", "c.csv", "--sweep", "3", "--accel", "1g",
-                    "--fluid", "water", "--out", "out",
+                    "shape",
+                    "--tank",
+                    "contour",
+                    "--contour",
+                    "c.csv",
+                    "--sweep",
+                    "3",
+                    "--accel",
+                    "1g",
+                    "--fluid",
+                    "water",
+                    "--out",
+                    "out",
                 ]),
                 files,
             },
@@ -144,7 +210,10 @@ fn every_case_that_ever_failed_now_passes() {
 
 #[test]
 fn seeded_fuzz_cases_pass() {
-    let seed: u64 = std::env::var("SLOSH_FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(20_261_215);
+    let seed: u64 = std::env::var("SLOSH_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_261_215);
     let budget: Option<Duration> = std::env::var("SLOSH_FUZZ_SECONDS")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -156,7 +225,12 @@ fn seeded_fuzz_cases_pass() {
             Some(budget) => i == 0 || start.elapsed() < budget,
             None => i < 24,
         })
-        .map(|i| (format!("seed-{seed}-case-{i}"), generate::case(seed, i, &missions)));
+        .map(|i| {
+            (
+                format!("seed-{seed}-case-{i}"),
+                generate::case(seed, i, &missions),
+            )
+        });
     run_all("seeded", cases);
     eprintln!("fuzz: seed {seed}, {:.1} s", start.elapsed().as_secs_f64());
 }

@@ -295,10 +295,16 @@ pub fn analyse(
     let a_closed = model.a_closed();
     let mut closed = eigenvalues(a_closed.clone(), "closed loop")?;
     // A verdict needs finite poles: with none, or an overflowed one, "max Re = -inf" would read as stable.
-    if closed.is_empty() || closed.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+    if closed.is_empty()
+        || closed
+            .iter()
+            .any(|z| !(z.re.is_finite() && z.im.is_finite()))
+    {
         return Err(ControlError::Plant {
             context: "closed loop".into(),
-            problem: "the plant gives no finite closed-loop poles (an input far outside any vehicle?)".into(),
+            problem:
+                "the plant gives no finite closed-loop poles (an input far outside any vehicle?)"
+                    .into(),
         });
     }
     let core = model

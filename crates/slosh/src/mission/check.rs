@@ -33,7 +33,13 @@ pub(super) struct Limits {
     why: &'static str,
 }
 
-const fn limits(min: f64, min_allowed: bool, max: f64, unit: &'static str, why: &'static str) -> Limits {
+const fn limits(
+    min: f64,
+    min_allowed: bool,
+    max: f64,
+    unit: &'static str,
+    why: &'static str,
+) -> Limits {
     Limits {
         min,
         max,
@@ -43,8 +49,20 @@ const fn limits(min: f64, min_allowed: bool, max: f64, unit: &'static str, why: 
     }
 }
 
-pub(super) const POSITION: Limits = limits(-1e4, true, 1e4, "m", "a point of a vehicle, within 10 km of its origin");
-pub(super) const ITEM_MASS: Limits = limits(0.0, true, 1e8, "kg", "up to 100,000 t, above any vehicle built");
+pub(super) const POSITION: Limits = limits(
+    -1e4,
+    true,
+    1e4,
+    "m",
+    "a point of a vehicle, within 10 km of its origin",
+);
+pub(super) const ITEM_MASS: Limits = limits(
+    0.0,
+    true,
+    1e8,
+    "kg",
+    "up to 100,000 t, above any vehicle built",
+);
 pub(super) const ITEM_INERTIA: Limits = limits(0.0, true, 1e12, "kg*m2", "up to 1e12 kg*m2");
 pub(super) const THRUST: Limits = limits(
     1e-3,
@@ -53,12 +71,19 @@ pub(super) const THRUST: Limits = limits(
     "N",
     "from a 1-mN thruster to 100 MN, above any engine built",
 );
-pub(super) const ISP: Limits = limits(1.0, true, 1e5, "s", "from 1 s to 100,000 s, above electric propulsion");
+pub(super) const ISP: Limits = limits(
+    1.0,
+    true,
+    1e5,
+    "s",
+    "from 1 s to 100,000 s, above electric propulsion",
+);
 pub(super) const MIXTURE_RATIO: Limits = limits(0.0, true, 100.0, "", "an O/F from 0 to 100");
 pub(super) const DELTA_V: Limits = limits(0.0, false, 1e5, "m/s", "up to 100 km/s");
 pub(super) const BURN_TIME: Limits = limits(0.0, false, 1e8, "s", "up to 1e8 s, about three years");
 pub(super) const COAST: Limits = limits(0.0, false, 1e10, "s", "up to 1e10 s, about 300 years");
-pub(super) const TANK_DIAMETER: Limits = limits(1e-3, true, 100.0, "m", "a tank from 1 mm to 100 m across");
+pub(super) const TANK_DIAMETER: Limits =
+    limits(1e-3, true, 100.0, "m", "a tank from 1 mm to 100 m across");
 pub(super) const TANK_LENGTH: Limits = limits(0.0, false, 1e3, "m", "up to 1 km");
 pub(super) const TANK_VOLUME: Limits = limits(0.0, false, 1e6, "m3", "up to 1e6 m3");
 pub(super) const LOAD_MASS: Limits = limits(0.0, false, 1e9, "kg", "up to 1e9 kg");
@@ -452,14 +477,12 @@ impl Checker<'_> {
                 &ITEM_MASS,
             )?;
             let pitch_inertia_kg_m2 = match &item.pitch_inertia {
-                Some(value) => {
-                    self.ranged(
-                        "vehicle.mass_item.pitch_inertia",
-                        value,
-                        Dimension::MomentOfInertia,
-                        &ITEM_INERTIA,
-                    )?
-                }
+                Some(value) => self.ranged(
+                    "vehicle.mass_item.pitch_inertia",
+                    value,
+                    Dimension::MomentOfInertia,
+                    &ITEM_INERTIA,
+                )?,
                 None => 0.0,
             };
             mass_items.push(MassItem {

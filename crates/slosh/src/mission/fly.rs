@@ -389,8 +389,15 @@ pub fn fly(mission: &Mission, options: &FlyOptions) -> Result<Timeline, MissionE
                 let sigma = tank.fluid.surface_tension_n_m;
                 // A flat cylinder filled to its top has no free surface (a true shape is never flown full).
                 let full = shapes[i].is_none() && depth >= cylinder.length_m() * (1.0 - 1e-9);
-                let outside = check_gravity_dominated(rho, accel, cylinder.radius_m, sigma, m / rho)
-                    .and_then(|bo| if full { Err(OutsideModel::Full) } else { Ok(bo) });
+                let outside =
+                    check_gravity_dominated(rho, accel, cylinder.radius_m, sigma, m / rho)
+                        .and_then(|bo| {
+                            if full {
+                                Err(OutsideModel::Full)
+                            } else {
+                                Ok(bo)
+                            }
+                        });
                 if let Err(why) = outside {
                     if !warned_outside[i] {
                         warned_outside[i] = true;

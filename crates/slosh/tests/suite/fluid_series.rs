@@ -82,7 +82,10 @@ fn fluid_series_meets_its_tolerance_next_to_high_order_poles() {
         let (a, h) = (state.radius_m, state.depth_m);
         let moment_scale = m * ((a * a / (4.0 * h) - 0.5 * h).abs() + h);
         // Poles of high order below omega_max: where a term the old truncation left out resonated.
-        let last = terms.iter().rposition(|t| t.2 < omega_max * omega_max).unwrap();
+        let last = terms
+            .iter()
+            .rposition(|t| t.2 < omega_max * omega_max)
+            .unwrap();
         for n in [last / 10, last / 2, last] {
             let p = terms[n].2.sqrt();
             for offset in [-1e-4, -1e-7, 1e-7, 1e-4] {
@@ -111,7 +114,10 @@ fn fluid_series_meets_its_tolerance_next_to_high_order_poles() {
         // And at the top of the band itself.
         let s = Complex64::new(0.0, omega_max);
         let ((force, _), (force_ref, _)) = (series.per_acceleration(s), direct(state, &terms, s));
-        assert!((force - force_ref).norm() < 1e-9 * m, "h/a={h_over_a} at omega_max");
+        assert!(
+            (force - force_ref).norm() < 1e-9 * m,
+            "h/a={h_over_a} at omega_max"
+        );
     }
 }
 

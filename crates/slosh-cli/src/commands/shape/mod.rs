@@ -238,7 +238,8 @@ fn physical(model: &MechanicalModel, error: &ModelErrors) -> Result<(), String> 
             e.wall_wave_per_displacement,
         ]);
     }
-    let masses_ok = model.fixed_mass_kg >= -slack && model.modes.iter().all(|mode| mode.mass_kg >= -slack);
+    let masses_ok =
+        model.fixed_mass_kg >= -slack && model.modes.iter().all(|mode| mode.mass_kg >= -slack);
     let total = model.fixed_mass_kg + model.slosh_mass_kg();
     if numbers.iter().all(|x| x.is_finite()) && masses_ok && (total - m).abs() <= 1e-6 * m {
         return Ok(());

@@ -557,7 +557,7 @@ fn print_summary(
         };
         writeln!(
             out,
-            "  {:<12} {verdict}, max Re {:.4} 1/s",
+            "  {:<12} {verdict}, max Re {} 1/s",
             s.maneuver,
             cell(s.max_real_part_1_s, 4)
         )?;

@@ -21,12 +21,7 @@ impl Checker<'_> {
                 .map(|value| self.ranged(field, value, dimension, limits))
                 .transpose()
         };
-        let density = optional(
-            "tank.density",
-            &tank.density,
-            Dimension::Density,
-            &DENSITY,
-        )?;
+        let density = optional("tank.density", &tank.density, Dimension::Density, &DENSITY)?;
         let surface_tension = optional(
             "tank.surface_tension",
             &tank.surface_tension,
@@ -169,11 +164,12 @@ impl Checker<'_> {
     fn shape(&self, shape: &Spanned<ShapeFile>) -> Result<TankShape, MissionError> {
         let span = shape.span();
         let shape = shape.get_ref();
-        let need = |value: &Option<Text>, field: &str, dimension, limits: &Limits, kind: &str| match value
-        {
-            Some(value) => self.ranged(field, value, dimension, limits),
-            None => self.error(&span, field, format!("missing for kind = \"{kind}\"")),
-        };
+        let need =
+            |value: &Option<Text>, field: &str, dimension, limits: &Limits, kind: &str| match value
+            {
+                Some(value) => self.ranged(field, value, dimension, limits),
+                None => self.error(&span, field, format!("missing for kind = \"{kind}\"")),
+            };
         let forbid = |value: &Option<Text>, field: &str, kind: &str| match value {
             Some(value) => self.error(
                 &value.span(),
