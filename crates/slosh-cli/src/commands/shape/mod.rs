@@ -199,7 +199,8 @@ fn check_bond(args: &ShapeArgs, density: f64, accel: f64, radius_m: f64) -> Resu
         }
     };
     let bond = slosh::regime::bond_number(density, accel, radius_m, sigma);
-    if !(bond > slosh::capillary::BOND_REFUSE) {
+    // A NaN Bond number (an overflowed input) is refused with the rest.
+    if bond.is_nan() || bond <= slosh::capillary::BOND_REFUSE {
         return Err(CliError::input(
             "--accel",
             &args.accel,
