@@ -303,7 +303,7 @@ fn quantities_outside_any_physical_range_are_refused_where_written() {
         let dir = mission_with(name, from, to);
         for command in ["fly", "stability"] {
             let out = slosh_in(&dir, &[command, "m.toml", "--out", "o"]);
-            refused(&out, &["m.toml:", field, "is outside"]);
+            refused(&out, &["m.toml:", field, "is above"]);
         }
     }
 }

@@ -111,6 +111,15 @@ pub(super) const VISCOSITY: Limits = limits(
 pub(super) const BAFFLE_HEIGHT: Limits = limits(0.0, false, 1e3, "m", "up to 1 km");
 pub(super) const WAVE_AMPLITUDE: Limits = limits(0.0, false, 100.0, "m", "up to 100 m");
 
+/// A limit as written in a message: plain for ordinary magnitudes, exponent form for the extreme ones.
+fn readable(value: f64) -> String {
+    if value != 0.0 && !(1e-3..1e6).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
 /// The longest name, characters: names become file names (plots/NAME-*.svg) and table cells.
 pub const MAX_NAME_CHARS: usize = 64;
 
@@ -390,22 +399,22 @@ impl Checker<'_> {
         limits: &Limits,
     ) -> Result<f64, MissionError> {
         let si = self.quantity(field, value, dimension)?;
-        let above_min = si > limits.min || (limits.min_allowed && si == limits.min);
-        if !(above_min && si <= limits.max) {
-            let (open, unit) = (if limits.min_allowed { "" } else { "above " }, limits.unit);
-            return self.error(
-                &value.span(),
-                field,
-                format!(
-                    "'{}' is outside {open}{:e} to {:e} {unit} ({})",
-                    value.get_ref(),
-                    limits.min,
-                    limits.max,
-                    limits.why
-                ),
-            );
-        }
-        Ok(si)
+        let text = value.get_ref();
+        let (unit, why) = (limits.unit, limits.why);
+        let problem = if !si.is_finite() {
+            format!("'{text}' is not a finite number")
+        } else if si < limits.min || (si == limits.min && !limits.min_allowed) {
+            match (limits.min == 0.0, limits.min_allowed) {
+                (true, false) => format!("'{text}' must be positive"),
+                (true, true) => format!("'{text}' is negative; it must be zero or more"),
+                _ => format!("'{text}' is below {} {unit} ({why})", readable(limits.min)),
+            }
+        } else if si > limits.max {
+            format!("'{text}' is above {} {unit} ({why})", readable(limits.max))
+        } else {
+            return Ok(si);
+        };
+        self.error(&value.span(), field, problem)
     }
 
     /// A body-frame position; `field` is e.g. `tank.position`, and each coordinate is blamed as `tank.position.x`.
@@ -550,11 +559,18 @@ impl Checker<'_> {
         let isp_s = self.ranged("engine.isp", &engine.isp, Dimension::Time, &ISP)?;
         let ratio = *engine.mixture_ratio.get_ref();
         let span = engine.mixture_ratio.span();
-        if !(MIXTURE_RATIO.min..=MIXTURE_RATIO.max).contains(&ratio) {
+        if !(ratio.is_finite() && ratio >= 0.0) {
             return self.error(
                 &span,
                 "engine.mixture_ratio",
-                format!("{ratio} is outside 0 to 100 ({})", MIXTURE_RATIO.why),
+                format!("{ratio} must be a finite O/F of zero or more"),
+            );
+        }
+        if ratio > MIXTURE_RATIO.max {
+            return self.error(
+                &span,
+                "engine.mixture_ratio",
+                format!("{ratio} is above 100 ({})", MIXTURE_RATIO.why),
             );
         }
         for role in [Role::Fuel, Role::Oxidizer] {
