@@ -7,6 +7,7 @@ mod coast;
 mod compare;
 mod consistency;
 mod docs;
+mod edges;
 mod export;
 mod fly;
 mod pitch;

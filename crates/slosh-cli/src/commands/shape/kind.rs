@@ -73,7 +73,7 @@ pub fn build_tank(args: &ShapeArgs) -> Result<AxisymmetricTank, CliError> {
                 .as_ref()
                 .ok_or_else(|| CliError::input("--contour", "", "missing for --kind contour"))?;
             let shown = path.display().to_string();
-            let text = std::fs::read_to_string(path)
+            let text = slosh::numeric::contour::read(path)
                 .map_err(|e| CliError::input("--contour", &shown, e))?;
             let points = slosh::numeric::contour::parse_points(&text)
                 .map_err(|e| CliError::input("--contour", &shown, e))?;

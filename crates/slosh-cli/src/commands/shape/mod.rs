@@ -17,10 +17,30 @@ use slosh::{InputError, MechanicalModel};
 
 use crate::args::ShapeArgs;
 use crate::input::damping::{self, WallShape};
-use crate::input::{CliError, positive, quantity};
+use crate::input::{CliError, positive, quantity, ranges};
 use print::{FillReport, Inputs};
 
 pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
+    ranges::modes(
+        args.modes,
+        ranges::NUMERIC_MAX_MODES,
+        "the numerical solver's limit",
+    )?;
+    if let Some(n) = args.sweep
+        && !(2..=ranges::SHAPE_MAX_SWEEP).contains(&n)
+    {
+        return Err(CliError::input(
+            "--sweep",
+            n,
+            format!(
+                "must be between 2 and {} (each fill is one eigenproblem)",
+                ranges::SHAPE_MAX_SWEEP
+            ),
+        ));
+    }
+    if let Some(out) = &args.out {
+        crate::input::output_dir("--out", out)?;
+    }
     let tank = kind::build_tank(args)?;
     let fluid = resolve_fluid(args)?;
     let density = fluid.density_kg_m3;
@@ -32,6 +52,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
             "must be positive: the gravity-dominated model needs a settling acceleration",
         ));
     }
+    check_bond(args, &fluid, accel, tank.max_radius_m())?;
     let solver =
         AxisymmetricSolver::new(args.modes).map_err(|e| lib("--modes", &args.modes, &e))?;
     let fills = fills(args, &tank)?;
@@ -62,6 +83,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
     let mut reports = Vec::with_capacity(fills.len());
     for ((_, arg, text), result) in fills.iter().zip(results) {
         let mut result = result.map_err(|e| lib(arg, text, &e))?;
+        physical(&result.model, &result.error).map_err(|why| CliError::input(arg, text, why))?;
         if !damping.is_none() {
             if damping.wall.is_some() && fluid.viscosity.is_none() {
                 return Err(CliError::input(
@@ -117,6 +139,76 @@ pub fn run(args: &ShapeArgs) -> Result<(), CliError> {
         }
     }
     Ok(())
+}
+
+/// Bo ≤ 10 is refused as by `slosh tank`: capillary forces dominate and the gravity-dominated model does not apply.
+/// The surface tension is --surface-tension's, else the fluid's.
+fn check_bond(
+    args: &ShapeArgs,
+    fluid: &ShapeFluid,
+    accel: f64,
+    radius_m: f64,
+) -> Result<(), CliError> {
+    let density = fluid.density_kg_m3;
+    let Some(sigma) = fluid.surface_tension else {
+        return Err(CliError::input(
+            "--surface-tension",
+            "",
+            "missing: give --fluid NAME or --surface-tension (e.g. 0.072N/m); the Bond number needs it",
+        ));
+    };
+    let bond = slosh::regime::bond_number(density, accel, radius_m, sigma);
+    // A NaN Bond number (an overflowed input) is refused with the rest.
+    if bond.is_nan() || bond <= slosh::capillary::BOND_REFUSE {
+        return Err(CliError::input(
+            "--accel",
+            &args.accel,
+            slosh::capillary::OutsideModel::LowBond(bond).reason(),
+        ));
+    }
+    Ok(())
+}
+
+/// The solver's answer as printed must be a model: every number finite, masses zero or more and adding up to the
+/// liquid. Where the discretisation cannot resolve a fill (a film far thinner than the tank is wide) it is refused
+/// rather than printed.
+fn physical(model: &MechanicalModel, error: &slosh::numeric::ModelErrors) -> Result<(), String> {
+    let m = model.liquid_mass_kg;
+    let slack = 1e-9 * m;
+    let mut numbers = vec![
+        m,
+        model.fill_height_m,
+        model.liquid_cg_from_surface_m,
+        model.fixed_mass_kg,
+        model.fixed_height_memo_from_surface_m,
+        model.fixed_inertia_kg_m2,
+        error.fixed_mass_kg,
+        error.fixed_height_memo_from_surface_m,
+        error.fixed_inertia_kg_m2,
+    ];
+    for (mode, e) in model.modes.iter().zip(&error.modes) {
+        numbers.extend([
+            mode.omega_rad_s,
+            mode.mass_kg,
+            mode.height_from_surface_m,
+            mode.wall_wave_per_displacement,
+            e.omega_rad_s,
+            e.mass_kg,
+            e.height_from_surface_m,
+            e.wall_wave_per_displacement,
+        ]);
+    }
+    let masses_ok =
+        model.fixed_mass_kg >= -slack && model.modes.iter().all(|mode| mode.mass_kg >= -slack);
+    let total = model.fixed_mass_kg + model.slosh_mass_kg();
+    if numbers.iter().all(|x| x.is_finite()) && masses_ok && (total - m).abs() <= 1e-6 * m {
+        return Ok(());
+    }
+    Err(format!(
+        "the numerical solver gives no physical model at this fill (fill height {:e} m: non-finite numbers or \
+         negative masses); the fill is too thin for the tank's discretisation",
+        model.fill_height_m
+    ))
 }
 
 fn lib(arg: &str, value: &dyn std::fmt::Display, error: &InputError) -> CliError {
@@ -220,6 +312,14 @@ fn resolve_fluid(args: &ShapeArgs) -> Result<ShapeFluid, CliError> {
         Some(text) => Some(positive("--density", text, Dimension::Density)?),
         None => None,
     };
+    let surface_tension = match &args.surface_tension {
+        Some(text) => Some(positive(
+            "--surface-tension",
+            text,
+            Dimension::SurfaceTension,
+        )?),
+        None => None,
+    };
     let entry = match &args.fluid {
         Some(name) => Some(find_fluid(name).map(|e| e.fluid()).ok_or_else(|| {
             CliError::input(
@@ -237,7 +337,7 @@ fn resolve_fluid(args: &ShapeArgs) -> Result<ShapeFluid, CliError> {
             }
             Ok(ShapeFluid {
                 density_kg_m3: fluid.density_kg_m3,
-                surface_tension: Some(fluid.surface_tension_n_m),
+                surface_tension: Some(surface_tension.unwrap_or(fluid.surface_tension_n_m)),
                 viscosity: fluid.kinematic_viscosity_m2_s,
                 entry: Some(fluid),
             })
@@ -245,7 +345,7 @@ fn resolve_fluid(args: &ShapeArgs) -> Result<ShapeFluid, CliError> {
         (None, Some(density)) => Ok(ShapeFluid {
             entry: None,
             density_kg_m3: density,
-            surface_tension: None,
+            surface_tension,
             viscosity: None,
         }),
         (None, None) => Err(CliError::input(
