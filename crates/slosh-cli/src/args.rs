@@ -73,6 +73,11 @@ pub struct StabilityArgs {
     /// Output time step, with a unit (e.g. 1s). The end of every burn is analysed as well.
     #[arg(long, default_value = "1s", allow_hyphen_values = true)]
     pub step: String,
+    /// Exit with status 3 (after writing every output) when the closed loop is unstable at any analysed point, for
+    /// scripts and CI. Without it the exit status is 0 and the instability is a warning on stdout, in summary.json
+    /// and at the top of report.html.
+    #[arg(long)]
+    pub deny_unstable: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -211,6 +216,11 @@ pub struct FlyArgs {
     /// timeline.csv holds the same numbers.
     #[arg(long)]
     pub no_timeline_json: bool,
+    /// Exit with status 3 (after writing every output) when the mission has an [autopilot] and its closed loop is
+    /// unstable at any analysed point, for scripts and CI. Without it the exit status is 0 and the instability is a warning on stdout, in summary.json
+    /// and at the top of report.html.
+    #[arg(long)]
+    pub deny_unstable: bool,
 }
 
 /// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`

@@ -12,6 +12,16 @@
 //! axis, break a line into segments rather than joining across the gap; empty figures and constant data get a
 //! padded range.
 
+//!
+//! Legibility: identical curves (equal to round-off) are drawn once under one legend entry naming them all; every
+//! drawn curve gets its own colour (and, past ten, its own dash or marker shape); the legend's swatch is drawn as
+//! the curve is (dashed for dashed); the legend goes in the corner of the plot that covers no data, else outside
+//! the axes on the right. Both formats are drawn at several times their pixel size (the SVG scaled back by its
+//! `viewBox`, the PNG averaged down), because plotters places every vertex on a whole pixel: at 1:1 a slowly
+//! changing curve shows that rounding as steps.
+
+mod legend;
+
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -20,8 +30,13 @@ use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
+use legend::{Drawn, Legend, Placement};
+
 /// Pixel size of every figure, SVG and PNG alike, so the two look the same.
 const SIZE: (u32, u32) = (960, 600);
+/// How many times finer than [`SIZE`] each format is drawn (see the module note on steps).
+const SVG_SCALE: u32 = 4;
+const PNG_SCALE: u32 = 2;
 /// The family name under which the embedded font is registered, and which the SVG asks the browser for.
 const FONT: &str = "sans-serif";
 
@@ -30,16 +45,26 @@ const FONT: &str = "sans-serif";
 pub enum Style {
     Line,
     Dashed,
+    Dotted,
     Markers,
+    /// Crosses, for points that must stand out (an unstable pole).
+    Crosses,
 }
 
-/// One named curve.
+/// One named curve. `color`: a fixed colour (e.g. red for unstable poles, grey for a reference line) instead of the
+/// next one of the palette.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
     pub name: String,
     pub points: Vec<(f64, f64)>,
     pub style: Style,
+    pub color: Option<RGBColor>,
 }
+
+/// A reference line's colour: dark grey, apart from the palette.
+pub const REFERENCE: RGBColor = RGBColor(70, 70, 70);
+/// Red, for what is wrong (an unstable pole).
+pub const ALARM: RGBColor = RGBColor(214, 39, 40);
 
 impl Series {
     pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>, style: Style) -> Self {
@@ -47,7 +72,13 @@ impl Series {
             name: name.into(),
             points,
             style,
+            color: None,
         }
+    }
+
+    pub fn with_color(mut self, color: RGBColor) -> Self {
+        self.color = Some(color);
+        self
     }
 }
 
@@ -68,6 +99,12 @@ pub struct Figure {
     pub y_log: bool,
     pub series: Vec<Series>,
     pub markers: Vec<Marker>,
+    /// Lines of text shown in the legend box, under its entries (what the curves alone cannot say).
+    pub notes: Vec<String>,
+    /// Values the y axis must reach (e.g. 0 for a damping ratio), whatever the data.
+    pub y_include: Vec<f64>,
+    /// Values the x axis must reach (e.g. 0 in the complex plane).
+    pub x_include: Vec<f64>,
 }
 
 impl Figure {
@@ -85,6 +122,9 @@ impl Figure {
             y_log: false,
             series: Vec::new(),
             markers: Vec::new(),
+            notes: Vec::new(),
+            y_include: Vec::new(),
+            x_include: Vec::new(),
         }
     }
 
@@ -104,6 +144,21 @@ impl Figure {
             x,
             label: label.into(),
         });
+        self
+    }
+
+    pub fn with_note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+
+    pub fn with_y_include(mut self, y: f64) -> Self {
+        self.y_include.push(y);
+        self
+    }
+
+    pub fn with_x_include(mut self, x: f64) -> Self {
+        self.x_include.push(x);
         self
     }
 
@@ -149,25 +204,32 @@ pub fn decimate(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The figure as a standalone SVG document (an `<svg>` element, no XML prolog, so it also inlines into HTML).
+/// The figure as a standalone SVG document (an `<svg>` element, no XML prolog, so it also inlines into HTML),
+/// [`SIZE`] pixels on the page.
 pub fn svg_string(figure: &Figure) -> Result<String, PlotError> {
+    let fine = (SIZE.0 * SVG_SCALE, SIZE.1 * SVG_SCALE);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        draw(&root, figure)?;
+        let root = SVGBackend::with_string(&mut svg, fine).into_drawing_area();
+        draw(&root, figure, SVG_SCALE)?;
     }
-    Ok(svg)
+    // plotters sizes the document by its drawing size; the page size is SIZE, the viewBox keeps the fine grid.
+    let drawn = format!("width=\"{}\" height=\"{}\"", fine.0, fine.1);
+    let page = format!("width=\"{}\" height=\"{}\"", SIZE.0, SIZE.1);
+    Ok(svg.replacen(&drawn, &page, 1))
 }
 
-/// The figure as PNG bytes (RGB, [`SIZE`] pixels).
+/// The figure as PNG bytes (RGB, [`SIZE`] pixels): drawn [`PNG_SCALE`] times finer and averaged down.
 pub fn png_bytes(figure: &Figure) -> Result<Vec<u8>, PlotError> {
     use image::ImageEncoder;
     let (width, height) = SIZE;
-    let mut rgb = vec![0u8; width as usize * height as usize * 3];
+    let fine = (width * PNG_SCALE, height * PNG_SCALE);
+    let mut rgb = vec![0u8; fine.0 as usize * fine.1 as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
-        draw(&root, figure)?;
+        let root = BitMapBackend::with_buffer(&mut rgb, fine).into_drawing_area();
+        draw(&root, figure, PNG_SCALE)?;
     }
+    let rgb = box_down(&rgb, fine.0 as usize, PNG_SCALE as usize);
     let mut png = Vec::new();
     image::codecs::png::PngEncoder::new(&mut png)
         .write_image(&rgb, width, height, image::ColorType::Rgb8)
@@ -176,6 +238,29 @@ pub fn png_bytes(figure: &Figure) -> Result<Vec<u8>, PlotError> {
             message: error.to_string(),
         })?;
     Ok(png)
+}
+
+/// Averages each `k`×`k` block of an RGB image `width` pixels wide into one pixel (a box filter: the exact area
+/// coverage of a supersampled drawing).
+fn box_down(rgb: &[u8], width: usize, k: usize) -> Vec<u8> {
+    let height = rgb.len() / (3 * width);
+    let (w, h) = (width / k, height / k);
+    let mut out = vec![0u8; w * h * 3];
+    for y in 0..h {
+        for x in 0..w {
+            for c in 0..3 {
+                let mut sum = 0u32;
+                for dy in 0..k {
+                    let row = (y * k + dy) * width;
+                    for dx in 0..k {
+                        sum += u32::from(rgb[(row + x * k + dx) * 3 + c]);
+                    }
+                }
+                out[(y * w + x) * 3 + c] = ((sum + (k * k / 2) as u32) / (k * k) as u32) as u8;
+            }
+        }
+    }
+    out
 }
 
 pub fn write_svg(figure: &Figure, path: &Path) -> Result<(), PlotError> {
@@ -211,156 +296,230 @@ fn register_font() -> Result<(), String> {
 }
 
 /// Picks the axis types (linear or logarithmic) and draws; the chart types differ, so the drawing is generic.
+/// `s`: the drawing's scale, every pixel size is multiplied by it.
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     figure: &Figure,
+    s: u32,
 ) -> Result<(), PlotError> {
     let fail = |message: String| PlotError::Draw {
         title: figure.title.clone(),
         message,
     };
     register_font().map_err(fail)?;
+    let drawn = legend::drawn_series(figure);
     let points = || {
-        figure
-            .series
+        drawn
             .iter()
-            .flat_map(|s| s.points.iter().copied())
+            .flat_map(|d| d.points.iter().copied())
             .filter(|&p| figure.drawable(p))
     };
     // Markers widen the x range so an event is never silently off the plot.
-    let marker_xs = figure
-        .markers
-        .iter()
-        .map(|m| m.x)
-        .filter(|&x| x.is_finite() && (!figure.x_log || x > 0.0));
-    let x = axis_range(points().map(|p| p.0).chain(marker_xs), figure.x_log, 0.0);
-    let y = axis_range(points().map(|p| p.1), figure.y_log, 0.05);
+    let on_x = |x: &f64| x.is_finite() && (!figure.x_log || *x > 0.0);
+    let on_y = |y: &f64| y.is_finite() && (!figure.y_log || *y > 0.0);
+    let marker_xs = figure.markers.iter().map(|m| m.x).filter(on_x);
+    let x_include = figure.x_include.iter().copied().filter(on_x);
+    let y_include = figure.y_include.iter().copied().filter(on_y);
+    let x = axis_range(
+        points().map(|p| p.0).chain(marker_xs).chain(x_include),
+        figure.x_log,
+        0.0,
+    );
+    let y = axis_range(points().map(|p| p.1).chain(y_include), figure.y_log, 0.05);
+    let chart = Chart {
+        figure,
+        drawn: &drawn,
+        x: x.clone(),
+        y: y.clone(),
+        s,
+    };
     let result = match (figure.x_log, figure.y_log) {
-        (false, false) => draw_chart(root, figure, x.clone(), y.clone(), x, y),
-        (true, false) => draw_chart(root, figure, x.clone().log_scale(), y.clone(), x, y),
-        (false, true) => draw_chart(root, figure, x.clone(), y.clone().log_scale(), x, y),
-        (true, true) => draw_chart(
-            root,
-            figure,
-            x.clone().log_scale(),
-            y.clone().log_scale(),
-            x,
-            y,
-        ),
+        (false, false) => chart.draw(root, || (x.clone(), y.clone())),
+        (true, false) => chart.draw(root, || (x.clone().log_scale(), y.clone())),
+        (false, true) => chart.draw(root, || (x.clone(), y.clone().log_scale())),
+        (true, true) => chart.draw(root, || (x.clone().log_scale(), y.clone().log_scale())),
     };
     result.map_err(fail)
 }
 
-fn draw_chart<DB, X, Y>(
-    root: &DrawingArea<DB, Shift>,
-    figure: &Figure,
-    x_spec: X,
-    y_spec: Y,
+/// What one drawing needs besides the backend and the axis types.
+struct Chart<'a> {
+    figure: &'a Figure,
+    drawn: &'a [Drawn],
     x: Range<f64>,
     y: Range<f64>,
-) -> Result<(), String>
-where
-    DB: DrawingBackend,
-    X: AsRangedCoord<Value = f64>,
-    Y: AsRangedCoord<Value = f64>,
-    X::CoordDescType: ValueFormatter<f64>,
-    Y::CoordDescType: ValueFormatter<f64>,
-{
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(root)
-        .caption(&figure.title, (FONT, 26))
-        .margin(20)
-        .x_label_area_size(55)
-        .y_label_area_size(90)
-        .build_cartesian_2d(x_spec, y_spec)
-        .map_err(err)?;
-    let (x_span, y_span) = (x.end - x.start, y.end - y.start);
-    chart
-        .configure_mesh()
-        .x_desc(&figure.x_label)
-        .y_desc(&figure.y_label)
-        .label_style((FONT, 17))
-        .axis_desc_style((FONT, 19))
-        .light_line_style(RGBColor(235, 235, 235))
-        .x_label_formatter(&|v| tick_label(*v, x_span))
-        .y_label_formatter(&|v| tick_label(*v, y_span))
-        .draw()
-        .map_err(err)?;
+    s: u32,
+}
 
-    for (index, series) in figure.series.iter().enumerate() {
-        let color = PALETTE[index % PALETTE.len()];
-        let line = color.stroke_width(2);
-        let segments = segments(figure, &series.points);
-        // Each segment is its own plotters series; the legend entry hangs on the last one drawn.
-        let mut annotation = None;
-        for segment in &segments {
-            let drawn = match series.style {
-                Style::Line => chart.draw_series(LineSeries::new(segment.iter().copied(), line)),
-                Style::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(segment.iter().copied(), 8, 5, line))
-                }
-                Style::Markers => {
-                    chart.draw_series(segment.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                }
-            };
-            annotation = Some(drawn.map_err(err)?);
-        }
-        if let (Some(annotation), true) = (annotation, figure.series.len() > 1) {
-            let style = series.style;
-            annotation
-                .label(series.name.as_str())
-                .legend(move |(lx, ly)| match style {
-                    Style::Markers => Circle::new((lx + 10, ly), 3, color.filled()).into_dyn(),
-                    _ => PathElement::new(vec![(lx, ly), (lx + 20, ly)], line).into_dyn(),
-                });
-        }
-    }
-
-    for marker in &figure.markers {
-        if !x.contains(&marker.x) && marker.x != x.end {
-            continue;
-        }
-        let style = RGBColor(90, 90, 90).stroke_width(1);
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                vec![(marker.x, y.start), (marker.x, y.end)],
-                style,
-            )))
-            .map_err(err)?;
-        chart
-            .draw_series(std::iter::once(Text::new(
-                marker.label.clone(),
-                (marker.x, y.end),
-                (FONT, 16),
-            )))
-            .map_err(err)?;
-    }
-
-    if figure.series.len() > 1 {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font((FONT, 17))
-            .draw()
-            .map_err(err)?;
-    }
-    if !figure
-        .series
-        .iter()
-        .any(|s| s.points.iter().any(|&p| figure.drawable(p)))
+impl Chart<'_> {
+    fn draw<DB, X, Y>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        spec: impl Fn() -> (X, Y),
+    ) -> Result<(), String>
+    where
+        DB: DrawingBackend,
+        X: AsRangedCoord<Value = f64>,
+        Y: AsRangedCoord<Value = f64>,
+        X::CoordDescType: ValueFormatter<f64>,
+        Y::CoordDescType: ValueFormatter<f64>,
     {
-        let (w, h) = root.dim_in_pixel();
+        let (figure, s) = (self.figure, self.s as i32);
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+        root.fill(&WHITE).map_err(err)?;
+        let (width, _) = root.dim_in_pixel();
+        // The title, centred in a band at the top; the chart below it.
+        let title_font: TextStyle = (FONT, 26 * s).into();
+        let (_, title_h) = root
+            .estimate_text_size(&figure.title, &title_font)
+            .map_err(err)?;
+        let band = title_h as i32 + 16 * s;
         root.draw(&Text::new(
-            "no data",
-            (w as i32 / 2 - 30, h as i32 / 2),
-            (FONT, 18),
+            figure.title.clone(),
+            (width as i32 / 2, 10 * s),
+            title_font.pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Center,
+                plotters::style::text_anchor::VPos::Top,
+            )),
         ))
         .map_err(err)?;
+        let area = root.margin(band, 20 * s, 20 * s, 20 * s);
+        let build = |area: &DrawingArea<DB, Shift>| {
+            let (x_spec, y_spec) = spec();
+            ChartBuilder::on(area)
+                .x_label_area_size(55 * s)
+                .y_label_area_size(90 * s)
+                .build_cartesian_2d(x_spec, y_spec)
+        };
+        let legend = Legend::new(
+            figure,
+            self.drawn,
+            |text, size| {
+                area.estimate_text_size(text, &(FONT, size * s).into())
+                    .map(|(w, h)| (w as i32, h as i32))
+                    .unwrap_or((0, 0))
+            },
+            s,
+        );
+        // Building a chart draws nothing, so the one built to measure the plot is rebuilt if the legend goes outside.
+        let placement = match &legend {
+            None => Placement::None,
+            Some(legend) => {
+                let probe = build(&area).map_err(err)?;
+                let ink = legend::ink(&probe, figure, self.drawn, &self.x, &self.y, self.s);
+                legend.place(probe.plotting_area().get_pixel_range(), &ink)
+            }
+        };
+        let (plot_area, legend_area) = match (&placement, &legend) {
+            (Placement::Outside, Some(legend)) => {
+                let (w, _) = area.dim_in_pixel();
+                let (left, right) = area.split_horizontally(w as i32 - legend.width() - 12 * s);
+                (left, Some(right))
+            }
+            _ => (area.clone(), None),
+        };
+        let mut chart = build(&plot_area).map_err(err)?;
+        let (x_span, y_span) = (self.x.end - self.x.start, self.y.end - self.y.start);
+        chart
+            .configure_mesh()
+            .x_desc(&figure.x_label)
+            .y_desc(&figure.y_label)
+            .label_style((FONT, 17 * s))
+            .axis_desc_style((FONT, 19 * s))
+            .axis_style(BLACK.stroke_width(s as u32))
+            .bold_line_style(RGBColor(200, 200, 200).stroke_width(s as u32))
+            .light_line_style(RGBColor(235, 235, 235).stroke_width(s as u32))
+            .set_all_tick_mark_size(5 * s)
+            .x_label_formatter(&|v| tick_label(*v, x_span))
+            .y_label_formatter(&|v| tick_label(*v, y_span))
+            .draw()
+            .map_err(err)?;
+
+        for series in self.drawn {
+            self.draw_series(&mut chart, series).map_err(err)?;
+        }
+        for marker in &figure.markers {
+            if !self.x.contains(&marker.x) && marker.x != self.x.end {
+                continue;
+            }
+            let style = RGBColor(90, 90, 90).stroke_width(s as u32);
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(marker.x, self.y.start), (marker.x, self.y.end)],
+                    style,
+                )))
+                .map_err(err)?;
+            let (px, py) = chart.backend_coord(&(marker.x, self.y.end));
+            root.draw(&Text::new(
+                marker.label.clone(),
+                (px + 3 * s, py + 2 * s),
+                (FONT, 16 * s),
+            ))
+            .map_err(err)?;
+        }
+        match (&legend, placement) {
+            (Some(legend), Placement::Inside(corner)) => legend.draw(root, corner).map_err(err)?,
+            (Some(legend), Placement::Outside) => {
+                if let Some(right) = &legend_area {
+                    let (x0, y0) = right.get_base_pixel();
+                    let top = chart.plotting_area().get_base_pixel().1;
+                    legend.draw(root, (x0 + 6 * s, top.max(y0))).map_err(err)?;
+                }
+            }
+            _ => {}
+        }
+        if !self
+            .drawn
+            .iter()
+            .any(|d| d.points.iter().any(|&p| figure.drawable(p)))
+        {
+            let (w, h) = root.dim_in_pixel();
+            root.draw(&Text::new(
+                "no data",
+                (w as i32 / 2 - 30 * s, h as i32 / 2),
+                (FONT, 18 * s),
+            ))
+            .map_err(err)?;
+        }
+        root.present().map_err(err)
     }
-    root.present().map_err(err)
+
+    fn draw_series<DB, X, Y>(
+        &self,
+        chart: &mut ChartContext<DB, Cartesian2d<X, Y>>,
+        series: &Drawn,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+    where
+        DB: DrawingBackend,
+        X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+        Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    {
+        let s = self.s;
+        let line = series.color.stroke_width(2 * s);
+        for segment in segments(self.figure, &series.points) {
+            let points = segment.iter().copied();
+            match series.style {
+                Style::Line => {
+                    chart.draw_series(LineSeries::new(points, line))?;
+                }
+                Style::Dashed | Style::Dotted => {
+                    let (on, off) = legend::dash(series.style, s);
+                    chart.draw_series(DashedLineSeries::new(points, on, off, line))?;
+                }
+                Style::Markers => {
+                    chart.draw_series(
+                        points.map(|p| Circle::new(p, 3 * s, series.color.filled())),
+                    )?;
+                }
+                Style::Crosses => {
+                    chart.draw_series(
+                        points.map(|p| Cross::new(p, 5 * s, series.color.stroke_width(2 * s))),
+                    )?;
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Runs of consecutive drawable points.

@@ -38,6 +38,9 @@ impl Section {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Report {
     pub title: String,
+    /// Warnings shown above everything else, in a box that cannot be missed (an unstable closed loop); empty for
+    /// none.
+    pub banner: Vec<String>,
     pub sections: Vec<Section>,
 }
 
@@ -54,12 +57,15 @@ td:first-child,th:first-child{text-align:left}\
 figure{margin:1.5em 0}\
 figure svg{display:block;max-width:100%;height:auto;border:1px solid #eee}\
 figcaption{font-size:.92em;color:#444;margin-top:.4em}\
+.banner{border:3px solid #d62728;background:#fdecea;color:#7a1010;padding:.6em 1em;margin:1em 0;font-weight:bold}\
+.banner p{margin:.3em 0}\
 nav ol{columns:2}";
 
 impl Report {
     pub fn new(title: impl Into<String>) -> Self {
         Report {
             title: title.into(),
+            banner: Vec::new(),
             sections: Vec::new(),
         }
     }
@@ -75,6 +81,13 @@ impl Report {
              <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
              <title>{title}</title>\n<style>{CSS}</style>\n</head>\n<body>\n<h1>{title}</h1>\n"
         );
+        if !self.banner.is_empty() {
+            html.push_str("<div class=\"banner\" role=\"alert\">\n");
+            for line in &self.banner {
+                let _ = writeln!(html, "<p>Warning: {}</p>", escape(line));
+            }
+            html.push_str("</div>\n");
+        }
         if self.sections.len() > 1 {
             html.push_str("<nav><ol>\n");
             for (s, section) in self.sections.iter().enumerate() {
@@ -195,6 +208,7 @@ mod tests {
         second.figures.push(("second".into(), figure("three")));
         Report {
             title: "Mission <x>".into(),
+            banner: Vec::new(),
             sections: vec![first, second],
         }
     }
@@ -236,6 +250,17 @@ mod tests {
             !without_namespace.contains("http"),
             "no URL but the SVG namespace"
         );
+    }
+
+    #[test]
+    fn the_banner_comes_first_and_only_when_there_is_one() {
+        assert!(!report().to_html().unwrap().contains("class=\"banner\""));
+        let mut with = report();
+        with.banner.push("closed loop UNSTABLE in <trim>".into());
+        let html = with.to_html().unwrap();
+        let banner = html.find("<div class=\"banner\" role=\"alert\">").unwrap();
+        assert!(banner < html.find("<nav>").unwrap() && html.find("</h1>").unwrap() < banner);
+        assert!(html.contains("<p>Warning: closed loop UNSTABLE in &lt;trim&gt;</p>"));
     }
 
     #[test]

@@ -9,7 +9,8 @@ use std::fmt;
 use slosh::InputError;
 use slosh::units::{Dimension, parse_quantity};
 
-/// An error the user can act on (exit 2), or a failure to write output (exit 1).
+/// An error the user can act on (exit 2), a failure to write output (exit 1), or an unstable closed loop under
+/// `--deny-unstable` (exit 3, after every output is written).
 #[derive(Debug)]
 pub enum CliError {
     /// `--arg 'value': problem`
@@ -23,7 +24,17 @@ pub enum CliError {
     Mission(slosh::mission::MissionError),
     Plot(crate::plot::PlotError),
     Files(crate::output::OutputError),
+    /// `--deny-unstable` and a closed loop unstable at some analysed point; the outputs are written.
+    Unstable {
+        unstable_points: usize,
+        points: usize,
+        maneuvers: Vec<String>,
+    },
 }
+
+/// The exit status of `--deny-unstable` when the closed loop is unstable somewhere (0 success, 1 writing failed,
+/// 2 bad input).
+pub const EXIT_UNSTABLE: u8 = 3;
 
 impl CliError {
     pub fn input(arg: &str, value: impl fmt::Display, problem: impl fmt::Display) -> Self {
@@ -43,6 +54,7 @@ impl CliError {
         match self {
             CliError::Input { .. } | CliError::Mission(_) => 2,
             CliError::Output(_) | CliError::Plot(_) | CliError::Files(_) => 1,
+            CliError::Unstable { .. } => EXIT_UNSTABLE,
         }
     }
 }
@@ -59,6 +71,16 @@ impl fmt::Display for CliError {
             CliError::Mission(error) => write!(f, "{error}"),
             CliError::Plot(error) => write!(f, "{error}"),
             CliError::Files(error) => write!(f, "writing output: {error}"),
+            CliError::Unstable {
+                unstable_points,
+                points,
+                maneuvers,
+            } => write!(
+                f,
+                "closed loop unstable at {unstable_points} of {points} analysed points ({}); every output is \
+                 written (exit status {EXIT_UNSTABLE} from --deny-unstable)",
+                maneuvers.join(", ")
+            ),
         }
     }
 }

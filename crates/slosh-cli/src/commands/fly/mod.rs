@@ -7,6 +7,7 @@ use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+use serde::Serialize;
 use slosh::control::StabilitySweep;
 use slosh::mission::output::{SummaryRecord, TimelineRecord, write_timeline_csv};
 use slosh::mission::{Mission, Timeline, presets};
@@ -49,7 +50,12 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
             progress.at(0, "closed loop");
             let result = stability::analyse_flown(&mission, &autopilot, timeline, &args.step)?;
             let summaries = stability::summaries(&mission, &result);
-            Flight::ClosedLoop(ClosedLoop { result, summaries })
+            let warnings = stability::warnings(&summaries, &result.autopilot);
+            Flight::ClosedLoop(ClosedLoop {
+                result,
+                summaries,
+                warnings,
+            })
         }
         None => Flight::Open(timeline),
     };
@@ -74,7 +80,8 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     if let Some(closed_loop) = flight.closed_loop() {
         print_closed_loop(&mut std::io::stdout().lock(), closed_loop)?;
     }
-    Ok(())
+    let summaries = flight.closed_loop().map_or(&[][..], |c| &c.summaries);
+    stability::deny_unstable(args.deny_unstable, summaries)
 }
 
 /// One line per burn from the closed-loop section of the report.
@@ -86,6 +93,17 @@ fn print_closed_loop(out: &mut impl Write, closed_loop: &ClosedLoop) -> std::io:
         "closed loop ([autopilot]; details in report.html, tables by `slosh stability`):"
     )?;
     for s in closed_loop.summaries.iter().filter(|s| s.points > 0) {
+        if s.unstable_points > 0 {
+            writeln!(
+                out,
+                "  {:<14} UNSTABLE at {} of {} points; {}",
+                s.maneuver,
+                s.unstable_points,
+                s.points,
+                stability::worst_numbers(s)
+            )?;
+            continue;
+        }
         writeln!(
             out,
             "  {:<14} {} of {} points unstable; min gain margin {} dB, min phase margin {} deg, min slosh zeta {}",
@@ -97,6 +115,9 @@ fn print_closed_loop(out: &mut impl Write, closed_loop: &ClosedLoop) -> std::io:
             cell(s.min_slosh_damping_ratio, 4)
         )?;
     }
+    for warning in &closed_loop.warnings {
+        writeln!(out, "warning: {warning}")?;
+    }
     Ok(())
 }
 
@@ -104,6 +125,8 @@ fn print_closed_loop(out: &mut impl Write, closed_loop: &ClosedLoop) -> std::io:
 struct ClosedLoop {
     result: StabilitySweep,
     summaries: Vec<stability::ManeuverStability>,
+    /// [`stability::warnings`]: on stdout, in summary.json and at the top of the report.
+    warnings: Vec<String>,
 }
 
 /// The flight, on its own or inside its closed-loop analysis (which took the timeline rather than flying again).
@@ -139,7 +162,8 @@ fn write_outputs(
     timeline_json: bool,
     progress: &mut Progress,
 ) -> Result<usize, CliError> {
-    let figures = plots::figures(mission, timeline, units);
+    let loop_damping = closed_loop.map(|c| c.result.autopilot.slosh_damping_ratio);
+    let figures = plots::figures(mission, timeline, units, loop_damping);
     let loop_figures: Vec<_> = closed_loop.map_or_else(Vec::new, |c| {
         let mut figures = stability::plots::figures(mission, &c.result);
         for figure in &mut figures {
@@ -151,7 +175,7 @@ fn write_outputs(
     progress.set_total(2 + figures.len() + loop_figures.len() + 1);
     progress.at(1, "timeline.csv, timeline.json, summary.json");
     let staged = Staged::begin(out)?;
-    write_data(staged.dir(), mission, timeline, timeline_json)?;
+    write_data(staged.dir(), mission, timeline, closed_loop, timeline_json)?;
     for (f, figure) in figures.iter().enumerate() {
         progress.at(2 + f, &format!("plots/{}", figure.stem));
         plot::write_svg_and_png(
@@ -167,7 +191,8 @@ fn write_outputs(
         )?;
     }
     progress.at(progress.total() - 1, "report.html");
-    let mut report = report::report(mission, timeline, units, &figures);
+    let warnings = closed_loop.map_or(&[][..], |c| &c.warnings);
+    let mut report = report::report(mission, timeline, units, &figures, warnings);
     if let Some(closed_loop) = closed_loop {
         let mut section =
             stability::section(&closed_loop.result, &closed_loop.summaries, &loop_figures);
@@ -184,10 +209,21 @@ fn write_outputs(
     Ok(figures.len() + loop_figures.len())
 }
 
+/// `summary.json`: the flight's record, its warnings joined by the closed loop's, and with an `[autopilot]` the
+/// closed loop per burn (`stability`: points analysed, unstable, the worst margins and damping and when).
+#[derive(Serialize)]
+struct FlySummary<'a> {
+    #[serde(flatten)]
+    flight: SummaryRecord<'a>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stability: Option<&'a [stability::ManeuverStability]>,
+}
+
 fn write_data(
     dir: &Path,
     mission: &Mission,
     timeline: &Timeline,
+    closed_loop: Option<&ClosedLoop>,
     timeline_json: bool,
 ) -> std::io::Result<()> {
     let mut csv = BufWriter::new(fs::File::create(dir.join("timeline.csv"))?);
@@ -200,11 +236,19 @@ fn write_data(
             false,
         )?;
     }
-    outdir::write_json(
-        &dir.join("summary.json"),
-        &SummaryRecord::new(mission, timeline),
-        true,
-    )?;
+    let mut flight = SummaryRecord::new(mission, timeline);
+    let warnings: Vec<String> = timeline
+        .warnings
+        .iter()
+        .chain(closed_loop.iter().flat_map(|c| &c.warnings))
+        .cloned()
+        .collect();
+    flight.warnings = &warnings;
+    let summary = FlySummary {
+        flight,
+        stability: closed_loop.map(|c| &c.summaries[..]),
+    };
+    outdir::write_json(&dir.join("summary.json"), &summary, true)?;
     Ok(())
 }
 

@@ -10,7 +10,7 @@ use slosh::mission::{Mission, Role, Timeline, TimelineRow};
 use slosh::model::MechanicalModel;
 
 use crate::output::display_units::{Scale, UnitSystem};
-use crate::plot::{Figure, MAX_POINTS, Series, Style, decimate};
+use crate::plot::{Figure, MAX_POINTS, REFERENCE, Series, Style, decimate};
 
 /// One figure as written: `plots/{stem}.svg` and `.png`, and in the report under its caption.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,8 +24,15 @@ pub struct FlyFigure {
 
 const TIME_LABEL: &str = "burn time from ignition (s)";
 
-/// Every figure of every maneuver, in maneuver order.
-pub fn figures(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Vec<FlyFigure> {
+/// Every figure of every maneuver, in maneuver order. `loop_damping_ratio`: the ζ the closed-loop analysis gives a
+/// slosh mode whose tank has no damping (`[autopilot] slosh_damping_ratio`), drawn on the ζ₁ figure; `None`
+/// without an `[autopilot]`.
+pub fn figures(
+    mission: &Mission,
+    timeline: &Timeline,
+    units: UnitSystem,
+    loop_damping_ratio: Option<f64>,
+) -> Vec<FlyFigure> {
     let n_tanks = mission.tanks.len();
     let mut out = Vec::new();
     for (k, maneuver) in mission.maneuvers.iter().enumerate() {
@@ -137,16 +144,17 @@ pub fn figures(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Vec
             "Natural frequency of every lateral mode in every tank (memo Eqs. 11, 22).".into(),
             omega,
         );
-        push(
-            "damping_1",
-            "Damping ratio ζ₁ of the first mode in every tank (smooth wall and ring baffles from the mission file, \
-             crates/slosh/src/damping; 0 where the file gives none)."
-                .into(),
-            with_all(
-                Figure::new(title("first-mode damping ratio"), TIME_LABEL, "ζ₁ (-)".to_string()),
-                per_tank(&|r| of_model(r, |m| m.modes[0].damping_ratio)),
+        let (caption, figure) = damping_figure(
+            Figure::new(
+                title("first-mode damping ratio"),
+                TIME_LABEL,
+                "ζ₁ (-)".to_string(),
             ),
+            per_tank(&|r| of_model(r, |m| m.modes[0].damping_ratio)),
+            loop_damping_ratio,
+            timeline.maneuvers[k].burn_time_s,
         );
+        push("damping_1", caption, figure);
         for role in [Role::Fuel, Role::Oxidizer] {
             let tanks: Vec<usize> = (0..n_tanks)
                 .filter(|&i| mission.tanks[i].role == role)
@@ -197,6 +205,48 @@ pub fn figures(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Vec
         }
     }
     out
+}
+
+/// The ζ₁ figure. A tank without `damping` in the mission file has ζ₁ = 0, a flat line on the axis: the figure then
+/// says so, and shows the ζ the closed loop gives such a mode instead (or, without an `[autopilot]`, an axis from 0
+/// that a damping ratio would fill).
+fn damping_figure(
+    figure: Figure,
+    per_tank: Vec<Series>,
+    loop_damping_ratio: Option<f64>,
+    burn_time_s: f64,
+) -> (String, Figure) {
+    let undamped = |s: &Series| s.points.iter().any(|p| p.1 == 0.0);
+    let all_undamped = per_tank
+        .iter()
+        .all(|s| s.points.iter().all(|p| !p.1.is_finite() || p.1 == 0.0));
+    let any_undamped = per_tank.iter().any(undamped);
+    let mut caption = "Damping ratio ζ₁ of the first mode in every tank (smooth wall and ring baffles from the mission \
+                       file, crates/slosh/src/damping; 0 where the file gives none)."
+        .to_string();
+    let mut figure = with_all(figure, per_tank).with_y_include(0.0);
+    if all_undamped {
+        figure = figure.with_note("the mission file gives no damping: ζ₁ = 0 in every tank");
+    }
+    match loop_damping_ratio {
+        Some(zeta) if any_undamped => {
+            figure = figure.with_series(
+                Series::new(
+                    format!("closed loop uses ζ = {zeta} ([autopilot])"),
+                    vec![(0.0, zeta), (burn_time_s, zeta)],
+                    Style::Dotted,
+                )
+                .with_color(REFERENCE),
+            );
+            caption.push_str(&format!(
+                " Dotted: the ζ = {zeta} the closed-loop analysis gives a mode whose tank has none \
+                 ([autopilot] slosh_damping_ratio)."
+            ));
+        }
+        None if all_undamped => figure = figure.with_y_include(0.01),
+        _ => {}
+    }
+    (caption, figure)
 }
 
 /// The fixed-mass curve and one curve per mode, for each tank of one role.
@@ -276,12 +326,12 @@ mod tests {
     fn voyager_has_ten_figures_per_maneuver_with_units_on_the_axes() {
         let mission = preset("voyager-1973").unwrap();
         let timeline = fly(&mission, &FlyOptions::default()).unwrap();
-        let si = figures(&mission, &timeline, UnitSystem::Si);
+        let si = figures(&mission, &timeline, UnitSystem::Si, None);
         assert_eq!(si.len(), 10 * mission.maneuvers.len());
         assert!(si.iter().any(|f| f.stem == "01-midcourse-damping_1"));
         assert_eq!(si[0].stem, "01-midcourse-delta-v");
         assert!(si.iter().all(|f| f.figure.y_label.contains('(')));
-        let english = figures(&mission, &timeline, UnitSystem::English);
+        let english = figures(&mission, &timeline, UnitSystem::English, None);
         assert_eq!(english[0].figure.y_label, "ΔV (ft/s)");
         assert_eq!(english[1].figure.y_label, "vehicle mass (lbm)");
         // The burn's exact end is the last plotted point.
@@ -309,7 +359,7 @@ mod tests {
             );
         let mission = slosh::mission::Mission::from_toml_str(&text, "t.toml").unwrap();
         let timeline = fly(&mission, &FlyOptions::default()).unwrap();
-        let si = figures(&mission, &timeline, UnitSystem::Si);
+        let si = figures(&mission, &timeline, UnitSystem::Si, None);
         assert_eq!(si.len(), 10 * 3);
         assert!(si.iter().all(|f| f.maneuver != 1));
         for f in si.iter().filter(|f| f.maneuver == 0) {

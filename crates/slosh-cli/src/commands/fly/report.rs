@@ -12,10 +12,14 @@ pub fn report(
     timeline: &Timeline,
     units: UnitSystem,
     figures: &[FlyFigure],
+    closed_loop_warnings: &[String],
 ) -> Report {
     let mut report = Report::new(format!("slosh fly: {}", mission.name));
+    report.banner = closed_loop_warnings.to_vec();
     report.sections.push(inputs(mission, timeline, units));
-    report.sections.push(summary(timeline, units));
+    report
+        .sections
+        .push(summary(timeline, units, closed_loop_warnings));
     for (k, maneuver) in mission.maneuvers.iter().enumerate() {
         let mut section = Section::new(format!("Maneuver {}: {}", k + 1, maneuver.name));
         if let (ManeuverKind::Coast(coast), Some(summary)) =
@@ -250,7 +254,8 @@ fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section 
     section
 }
 
-fn summary(timeline: &Timeline, units: UnitSystem) -> Section {
+/// `closed_loop_warnings`: those of the closed-loop section, listed here with the flight's own.
+fn summary(timeline: &Timeline, units: UnitSystem, closed_loop_warnings: &[String]) -> Section {
     let (mass, speed) = (units.mass(), units.speed());
     let mut section = Section::new("Summary");
     section.tables.push(Table {
@@ -352,10 +357,10 @@ fn summary(timeline: &Timeline, units: UnitSystem) -> Section {
             rows: outside,
         });
     }
-    if timeline.warnings.is_empty() {
+    if timeline.warnings.is_empty() && closed_loop_warnings.is_empty() {
         section.paragraphs.push("No warnings.".into());
     }
-    for warning in &timeline.warnings {
+    for warning in timeline.warnings.iter().chain(closed_loop_warnings) {
         section.paragraphs.push(format!("Warning: {warning}"));
     }
     section

@@ -63,7 +63,8 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
         )?;
     }
     progress.at(progress.total() - 1, "report.html");
-    let html = report(&mission, &result, &summaries, &figures).to_html()?;
+    let warnings = warnings(&summaries, &result.autopilot);
+    let html = report(&mission, &result, &summaries, &figures, &warnings).to_html()?;
     staged.write("report.html", html)?;
     staged.commit()?;
     drop(progress);
@@ -75,7 +76,101 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
         &args.out,
         figures.len(),
     )?;
-    Ok(())
+    for warning in &warnings {
+        writeln!(std::io::stdout().lock(), "warning: {warning}")?;
+    }
+    deny_unstable(args.deny_unstable, &summaries)
+}
+
+/// The exit status of `--deny-unstable`: every output is written first, then an unstable point anywhere is
+/// [`CliError::Unstable`] (exit 3), so a script or CI job fails on it and still has the report to read.
+pub fn deny_unstable(deny: bool, summaries: &[ManeuverStability]) -> Result<(), CliError> {
+    let unstable: usize = summaries.iter().map(|s| s.unstable_points).sum();
+    if !deny || unstable == 0 {
+        return Ok(());
+    }
+    Err(CliError::Unstable {
+        unstable_points: unstable,
+        points: summaries.iter().map(|s| s.points).sum(),
+        maneuvers: summaries
+            .iter()
+            .filter(|s| s.unstable_points > 0)
+            .map(|s| s.maneuver.clone())
+            .collect(),
+    })
+}
+
+/// One warning per maneuver whose closed loop is unstable at some analysed point (with the count and the worst
+/// numbers), or else whose slosh damping falls below the `[autopilot]` threshold. The same text goes to stdout,
+/// `summary.json`, and the banner and summary of the report.
+pub fn warnings(summaries: &[ManeuverStability], autopilot: &Autopilot) -> Vec<String> {
+    summaries
+        .iter()
+        .filter_map(|s| {
+            if s.unstable_points > 0 {
+                Some(format!(
+                    "closed loop UNSTABLE in {} at {} of {} analysed points: {}",
+                    s.maneuver,
+                    s.unstable_points,
+                    s.points,
+                    worst_numbers(s)
+                ))
+            } else if s.low_damping_points > 0 {
+                Some(format!(
+                    "closed-loop slosh damping in {} below the [autopilot] damping_threshold {} at {} of {} \
+                     analysed points: min ζ {}",
+                    s.maneuver,
+                    autopilot.damping_threshold,
+                    s.low_damping_points,
+                    s.points,
+                    worst_damping(s)
+                ))
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// "max Re λ 0.0690 1/s at t = 0.0 s; min gain margin -7.4 dB (t = ...), min phase margin ...; min slosh ζ ...":
+/// a maneuver's worst cases with where they happen (times from ignition).
+pub fn worst_numbers(s: &ManeuverStability) -> String {
+    let at = |t: Option<f64>| t.map_or(String::new(), |t| format!(" at t = {t:.1} s"));
+    let mut text = format!(
+        "max Re λ {:.4} 1/s{}",
+        s.max_real_part_1_s,
+        at(Some(s.max_real_part_t_s).filter(|t| t.is_finite()))
+    );
+    if let Some(gm) = s.min_gain_margin_db {
+        let _ = write!(
+            text,
+            "; min gain margin {gm:.1} dB{}",
+            at(s.min_gain_margin_t_s)
+        );
+    }
+    if let Some(pm) = s.min_phase_margin_deg {
+        let _ = write!(
+            text,
+            "; min phase margin {pm:.1} deg{}",
+            at(s.min_phase_margin_t_s)
+        );
+    }
+    if s.min_slosh_damping_ratio.is_some() {
+        let _ = write!(text, "; min slosh ζ {}", worst_damping(s));
+    }
+    text
+}
+
+fn worst_damping(s: &ManeuverStability) -> String {
+    format!(
+        "{:.4} ({} mode {}{})",
+        s.min_slosh_damping_ratio.unwrap_or(f64::NAN),
+        s.min_slosh_damping_tank.as_deref().unwrap_or("-"),
+        s.min_slosh_damping_mode
+            .map_or("-".into(), |n| n.to_string()),
+        s.min_slosh_damping_t_s
+            .map_or(String::new(), |t| format!(", t = {t:.1} s"))
+    )
 }
 
 /// The closed-loop sweep of a mission with its autopilot, errors as one line: a flyer option is blamed on `--step`,
@@ -351,8 +446,10 @@ fn report(
     result: &StabilitySweep,
     summaries: &[ManeuverStability],
     figures: &[plots::StabilityFigure],
+    warnings: &[String],
 ) -> Report {
     let mut report = Report::new(format!("slosh stability: {}", mission.name));
+    report.banner = warnings.to_vec();
     let ap = &result.autopilot;
     let mut inputs = Section::new("Inputs");
     inputs.paragraphs.push(format!(

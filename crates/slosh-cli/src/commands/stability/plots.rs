@@ -5,7 +5,7 @@
 use slosh::control::StabilitySweep;
 use slosh::mission::Mission;
 
-use crate::plot::{Figure, MAX_POINTS, Series, Style, decimate};
+use crate::plot::{ALARM, Figure, MAX_POINTS, REFERENCE, Series, Style, decimate};
 
 /// One figure as written: `plots/{stem}.svg` and `.png`, and in the report under its caption.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,35 +75,7 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
     };
     let mut out = Vec::new();
 
-    let mut poles = Figure::new(
-        "Closed-loop poles over the mission (upper half plane)",
-        "real part (1/s)",
-        "imaginary part (rad/s)",
-    );
-    for (k, maneuver) in mission.maneuvers.iter().enumerate() {
-        let cloud: Vec<(f64, f64)> = points
-            .iter()
-            .filter(|p| p.maneuver == k)
-            .flat_map(|p| {
-                p.analysis
-                    .poles
-                    .iter()
-                    .filter(|z| z.im >= 0.0)
-                    .map(|z| (z.re, z.im))
-            })
-            .collect();
-        poles = poles.with_series(Series::new(
-            maneuver.name.clone(),
-            decimate(cloud, 4 * MAX_POINTS),
-            Style::Markers,
-        ));
-    }
-    out.push(StabilityFigure {
-        stem: "01-poles".into(),
-        caption: "Closed-loop pole tracks: every pole with Im ≥ 0 at every output time, one colour per maneuver"
-            .into(),
-        figure: poles,
-    });
+    out.extend(pole_figures(mission, result));
 
     let mut damping = mark(Figure::new(
         "Closed-loop damping ratio of each slosh mode",
@@ -114,14 +86,17 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
         damping = damping.with_series(series);
     }
     if let (Some(first), Some(last)) = (points.first(), points.last()) {
-        damping = damping.with_series(Series::new(
-            format!("threshold {}", result.autopilot.damping_threshold),
-            vec![
-                (powered(first), result.autopilot.damping_threshold),
-                (powered(last), result.autopilot.damping_threshold),
-            ],
-            Style::Dashed,
-        ));
+        damping = damping.with_series(
+            Series::new(
+                format!("threshold {}", result.autopilot.damping_threshold),
+                vec![
+                    (powered(first), result.autopilot.damping_threshold),
+                    (powered(last), result.autopilot.damping_threshold),
+                ],
+                Style::Dotted,
+            )
+            .with_color(REFERENCE),
+        );
     }
     out.push(StabilityFigure {
         stem: "02-slosh-damping".into(),
@@ -206,4 +181,88 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
         figure: real,
     });
     out
+}
+
+/// The closed-loop poles in the upper half plane: the whole cloud, and the strip along the imaginary axis where the
+/// slosh poles sit, scaled so that a pole right of it (unstable, a red cross) is clear of the frame and of the
+/// `Re = 0` line.
+fn pole_figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigure> {
+    let points = &result.points;
+    let upper = |k: usize| {
+        points
+            .iter()
+            .filter(move |p| p.maneuver == k)
+            .flat_map(|p| p.analysis.poles.iter().filter(|z| z.im >= 0.0))
+    };
+    let unstable: Vec<(f64, f64)> = (0..mission.maneuvers.len())
+        .flat_map(upper)
+        .filter(|z| z.re > 0.0)
+        .map(|z| (z.re, z.im))
+        .collect();
+    let max_re = unstable.iter().map(|p| p.0).fold(0.0, f64::max);
+    // The strip: as wide as the most damped slosh pole reaches left, and twice the most unstable pole's real part
+    // to the right, so that pole sits well inside the frame.
+    let slosh_reach = points
+        .iter()
+        .flat_map(|p| p.analysis.slosh.iter().map(|s| -s.pole.re))
+        .filter(|r| r.is_finite())
+        .fold(0.0, f64::max);
+    let strip = 1.2 * slosh_reach.max(2.0 * max_re).max(1e-3);
+    let figure = |title: &str, keep: &dyn Fn(f64) -> bool, right: f64| {
+        let mut figure = Figure::new(title, "real part (1/s)", "imaginary part (rad/s)")
+            .with_marker(0.0, "Re = 0")
+            .with_x_include(right);
+        for (k, maneuver) in mission.maneuvers.iter().enumerate() {
+            let cloud: Vec<(f64, f64)> = upper(k)
+                .filter(|z| z.re <= 0.0 && keep(z.re))
+                .map(|z| (z.re, z.im))
+                .collect();
+            if !cloud.is_empty() {
+                figure = figure.with_series(Series::new(
+                    maneuver.name.clone(),
+                    decimate(cloud, 4 * MAX_POINTS),
+                    Style::Markers,
+                ));
+            }
+        }
+        if !unstable.is_empty() {
+            figure = figure.with_series(
+                Series::new(
+                    format!("Re > 0: unstable ({} poles)", unstable.len()),
+                    decimate(unstable.clone(), 4 * MAX_POINTS),
+                    Style::Crosses,
+                )
+                .with_color(ALARM),
+            );
+        }
+        figure
+    };
+    let right = 1.5 * max_re;
+    vec![
+        StabilityFigure {
+            stem: "01-poles".into(),
+            caption: "Closed-loop pole tracks: every pole with Im ≥ 0 at every output time, one colour per \
+                      maneuver; unstable poles (Re > 0) as red crosses"
+                .into(),
+            figure: figure(
+                "Closed-loop poles over the mission (upper half plane)",
+                &|_| true,
+                right,
+            ),
+        },
+        StabilityFigure {
+            stem: "01-poles-near-axis".into(),
+            caption: format!(
+                "The same poles near the imaginary axis (Re from {:.3} 1/s), where the slosh poles sit: an unstable \
+                 one shows right of the Re = 0 line",
+                -strip
+            ),
+            figure: figure(
+                "Closed-loop poles near the imaginary axis",
+                &|re| re >= -strip,
+                right.max(0.1 * strip),
+            )
+            .with_x_include(-strip),
+        },
+    ]
 }
