@@ -449,13 +449,18 @@ impl Chart<'_> {
                     style,
                 )))
                 .map_err(err)?;
+            // The label hangs right of the line, or left of it where it would leave the plot.
             let (px, py) = chart.backend_coord(&(marker.x, self.y.end));
-            root.draw(&Text::new(
-                marker.label.clone(),
-                (px + 3 * s, py + 2 * s),
-                (FONT, 16 * s),
-            ))
-            .map_err(err)?;
+            let font: TextStyle = (FONT, 16 * s).into();
+            let (label_w, _) = root.estimate_text_size(&marker.label, &font).map_err(err)?;
+            let plot_right = chart.plotting_area().get_pixel_range().0.end;
+            let lx = if px + 3 * s + label_w as i32 > plot_right {
+                px - 3 * s - label_w as i32
+            } else {
+                px + 3 * s
+            };
+            root.draw(&Text::new(marker.label.clone(), (lx, py + 2 * s), font))
+                .map_err(err)?;
         }
         match (&legend, placement) {
             (Some(legend), Placement::Inside(corner)) => legend.draw(root, corner).map_err(err)?,
@@ -567,12 +572,12 @@ fn tick_label(v: f64, span: f64) -> String {
     if v == 0.0 || a < span.abs() * 1e-9 {
         return "0".to_string();
     }
-    if !(1e-3..1e5).contains(&a) {
+    if !(1e-4..1e5).contains(&a) {
         let text = format!("{v:.3e}");
         let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
         return format!("{}e{exponent}", trim_zeros(mantissa));
     }
-    let decimals = (3 - a.log10().floor() as i32).clamp(0, 6) as usize;
+    let decimals = (3 - a.log10().floor() as i32).clamp(0, 7) as usize;
     trim_zeros(&format!("{v:.decimals$}")).to_string()
 }
 

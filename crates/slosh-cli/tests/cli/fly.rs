@@ -74,12 +74,12 @@ fn default_run_flies_voyager_1973_into_slosh_out() {
             "timeline.json"
         ]
     );
-    // Ten figures per maneuver (memo Figs. 3-11, and ζ₁ of issue #6) and the six closed-loop figures of the preset's
+    // Ten figures per maneuver (memo Figs. 3-11, and ζ₁ of issue #6) and the seven closed-loop figures of the preset's
     // [autopilot] (issue #7), each as SVG and PNG, none empty.
     let plots = entries(&dir.join("slosh-out/plots"));
     let svgs: Vec<&String> = plots.iter().filter(|p| p.ends_with(".svg")).collect();
-    assert_eq!(svgs.len(), 36, "{plots:?}");
-    assert_eq!(plots.len(), 2 * 36, "{plots:?}");
+    assert_eq!(svgs.len(), 37, "{plots:?}");
+    assert_eq!(plots.len(), 2 * 37, "{plots:?}");
     for name in &plots {
         let size = std::fs::metadata(dir.join("slosh-out/plots").join(name))
             .unwrap()
@@ -100,7 +100,7 @@ fn default_run_flies_voyager_1973_into_slosh_out() {
         std::fs::read_to_string(dir.join("slosh-out/plots/01-midcourse-vehicle-mass.svg")).unwrap();
     assert!(svg.contains("vehicle mass (kg)") && svg.contains("burn time from ignition (s)"));
     let html = std::fs::read_to_string(dir.join("slosh-out/report.html")).unwrap();
-    assert_eq!(html.matches("<svg data-figure=").count(), 36);
+    assert_eq!(html.matches("<svg data-figure=").count(), 37);
     assert!(html.contains("Closed-loop stability"));
     let stdout_text = String::from_utf8_lossy(&out.stdout);
     assert!(
@@ -494,5 +494,153 @@ fn fine_steps_are_decimated_in_the_plots() {
         .len();
     // About 2,000 points of ~20 bytes each, plus the axes.
     assert!(size < 120_000, "{size} bytes");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn summary_json(dir: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+/// voyager-maximum's orbit trim is unstable at every point: the stdout line says UNSTABLE with the count and the
+/// worst numbers, a warning follows, summary.json carries the stability per burn and the warning, the report opens
+/// with a banner and its summary lists the warning; the exit status stays 0 without --deny-unstable.
+#[test]
+fn an_unstable_closed_loop_is_reported_everywhere() {
+    let dir = scratch("fly-unstable");
+    let out = slosh_in(
+        &dir,
+        &[
+            "fly",
+            "--preset",
+            "voyager-maximum",
+            "--step",
+            "10s",
+            "--out",
+            "o",
+        ],
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout
+        .lines()
+        .find(|l| l.trim_start().starts_with("orbit-trim") && l.contains("UNSTABLE"))
+        .unwrap_or_else(|| panic!("{stdout}"));
+    assert!(line.contains("UNSTABLE at 13 of 13 points"), "{line}");
+    for worst in [
+        "max Re λ 0.0686 1/s",
+        "min gain margin -7.4 dB",
+        "min phase margin -70.4 deg",
+    ] {
+        assert!(line.contains(worst), "{line}");
+    }
+    assert!(
+        stdout.contains("warning: closed loop UNSTABLE in orbit-trim at 13 of 13 analysed points"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("midcourse      0 of 64 points unstable"),
+        "{stdout}"
+    );
+
+    let summary = summary_json(&dir.join("o"));
+    let warnings = summary["warnings"].as_array().unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0]
+            .as_str()
+            .unwrap()
+            .contains("UNSTABLE in orbit-trim")
+    );
+    let stability = summary["stability"].as_array().unwrap();
+    assert_eq!(stability.len(), 3);
+    let trim = &stability[2];
+    assert_eq!(trim["maneuver"], "orbit-trim");
+    assert_eq!(trim["points"], 13);
+    assert_eq!(trim["unstable_points"], 13);
+    assert!(trim["max_real_part_1_s"].as_f64().unwrap() > 0.0);
+    assert!(trim["min_gain_margin_db"].as_f64().unwrap() < 0.0);
+    assert!(trim["min_phase_margin_t_s"].is_number());
+    assert_eq!(trim["min_slosh_damping_tank"], "oxidizer-2");
+    assert_eq!(stability[0]["unstable_points"], 0);
+    // The flight's own record is still all there.
+    assert!(summary["inputs"].is_object() && summary["maneuvers"].is_array());
+
+    let html = std::fs::read_to_string(dir.join("o/report.html")).unwrap();
+    let banner = html
+        .find("<div class=\"banner\" role=\"alert\">")
+        .expect("banner");
+    assert!(
+        banner < html.find("<h2>").unwrap(),
+        "the banner opens the report"
+    );
+    assert!(html[banner..].starts_with(
+        "<div class=\"banner\" role=\"alert\">\n<p>Warning: closed loop UNSTABLE in orbit-trim at 13 of 13"
+    ));
+    assert!(!html.contains("No warnings."));
+    assert_eq!(
+        html.matches("Warning: closed loop UNSTABLE").count(),
+        2,
+        "banner and summary"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// --deny-unstable: exit status 3 after every output is written, one line on stderr; a stable mission exits 0, with
+/// no warning, no banner and no unstable burn in summary.json.
+#[test]
+fn deny_unstable_exits_3_on_an_unstable_loop_and_0_on_a_stable_one() {
+    let dir = scratch("fly-deny");
+    let args = |preset: &'static str, out: &'static str| {
+        [
+            "fly",
+            "--preset",
+            preset,
+            "--step",
+            "20s",
+            "--out",
+            out,
+            "--deny-unstable",
+        ]
+    };
+    let out = slosh_in(&dir, &args("voyager-maximum", "bad"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("closed loop unstable at 7 of ") && stderr.contains("(orbit-trim)"),
+        "{stderr}"
+    );
+    assert_eq!(
+        entries(&dir.join("bad")),
+        [
+            "plots",
+            "report.html",
+            "summary.json",
+            "timeline.csv",
+            "timeline.json"
+        ]
+    );
+
+    let out = slosh_in(&dir, &args("voyager-1973", "good"));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("warning"));
+    let summary = summary_json(&dir.join("good"));
+    assert_eq!(summary["warnings"], serde_json::json!([]));
+    for burn in summary["stability"].as_array().unwrap() {
+        assert_eq!(burn["unstable_points"], 0, "{burn}");
+        assert!(burn["points"].as_u64().unwrap() > 0, "{burn}");
+    }
+    let html = std::fs::read_to_string(dir.join("good/report.html")).unwrap();
+    assert!(!html.contains("class=\"banner\"") && html.contains("No warnings."));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -125,9 +125,9 @@ fn report_renders_every_figure_in_headless_chromium() {
 
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     let expected = figure_ids(&html);
-    // voyager-1973: three maneuvers of ten figures each, in the sections after Inputs and Summary, and the six of
+    // voyager-1973: three maneuvers of ten figures each, in the sections after Inputs and Summary, and the seven of
     // the closed-loop section (the preset has an [autopilot]).
-    assert_eq!(expected.len(), 36, "fly report figures: {expected:?}");
+    assert_eq!(expected.len(), 37, "fly report figures: {expected:?}");
     // Every figure in the page is also a file pair under plots/, named in its caption.
     let captions = html.matches("(plots/").count();
     assert_eq!(captions, expected.len());

@@ -342,6 +342,16 @@ fn the_full_load_orbit_trim_is_flagged_unstable() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("orbit-trim   UNSTABLE at"), "{stdout}");
     assert!(stdout.contains("midcourse    stable at all"), "{stdout}");
+    assert!(
+        stdout.contains(
+            "warning: closed loop UNSTABLE in orbit-trim at 7 of 7 analysed points: max Re λ"
+        ),
+        "{stdout}"
+    );
+    let html = std::fs::read_to_string(dir.join("s/report.html")).unwrap();
+    assert!(html.contains(
+        "<div class=\"banner\" role=\"alert\">\n<p>Warning: closed loop UNSTABLE in orbit-trim"
+    ));
     let json: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("s/stability.json")).unwrap())
             .unwrap();
@@ -354,5 +364,43 @@ fn the_full_load_orbit_trim_is_flagged_unstable() {
     assert_eq!(trim["unstable_points"], trim["points"]);
     assert!(trim["min_slosh_damping_ratio"].as_f64().unwrap() < 0.0);
     assert!(trim["min_gain_margin_db"].as_f64().unwrap() < 0.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// --deny-unstable: exit status 3 on an unstable loop, after writing every output; 0 on a stable one.
+#[test]
+fn deny_unstable_exits_3_only_when_a_point_is_unstable() {
+    let dir = scratch("stability-deny");
+    let run = |preset: &str, out: &str| {
+        slosh_in(
+            &dir,
+            &[
+                "stability",
+                "--preset",
+                preset,
+                "--step",
+                "20s",
+                "--out",
+                out,
+                "--deny-unstable",
+            ],
+        )
+    };
+    let out = run("voyager-maximum", "bad");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("exit status 3 from --deny-unstable"),
+        "{stderr}"
+    );
+    assert!(dir.join("bad/stability.json").is_file() && dir.join("bad/report.html").is_file());
+    let out = run("voyager-1973", "good");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -237,7 +237,13 @@ fn pole_figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigu
         }
         figure
     };
-    let right = 1.5 * max_re;
+    // Right of Re = 0: room for the unstable poles, and at least a twentieth of the plot so the line is off the frame.
+    let min_re = (0..mission.maneuvers.len())
+        .flat_map(upper)
+        .map(|z| z.re)
+        .filter(|r| r.is_finite())
+        .fold(0.0, f64::min);
+    let right = (1.5 * max_re).max(-0.05 * min_re);
     vec![
         StabilityFigure {
             stem: "01-poles".into(),
