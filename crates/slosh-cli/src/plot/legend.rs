@@ -195,7 +195,8 @@ impl Legend {
         (2 * Self::PAD + Self::ROW * self.rows.len() as i32) * self.s
     }
 
-    /// The first of the plot's corners (then edge middles) where the box covers no drawn pixel, else outside.
+    /// The first of the plot's corners (then places down its right, left and middle) where the box covers no drawn
+    /// pixel, else outside.
     pub fn place(&self, plot: (Range<i32>, Range<i32>), ink: &[(i32, i32)]) -> Placement {
         let (xs, ys) = plot;
         let (w, h, inset) = (self.width, self.height(), 8 * self.s);
@@ -204,21 +205,17 @@ impl Legend {
         }
         let (left, right) = (xs.start + inset, xs.end - inset - w);
         let (top, bottom) = (ys.start + inset, ys.end - inset - h);
-        let (centre, middle) = ((left + right) / 2, (top + bottom) / 2);
-        let candidates = [
-            (right, top),
-            (left, top),
-            (right, bottom),
-            (left, bottom),
-            (centre, top),
-            (centre, bottom),
-            (right, middle),
-            (left, middle),
-        ];
+        let centre = (left + right) / 2;
+        // The corners first, then down the right, left and middle of the plot, a few pixels at a time.
+        let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
+        let step = (4 * self.s) as usize;
+        let along = [right, left, centre]
+            .into_iter()
+            .flat_map(|x| (top..=bottom).step_by(step).map(move |y| (x, y)));
+        let mut candidates = corners.into_iter().chain(along);
         // A curve's stroke and a marker's radius reach a few pixels past the sampled point.
         let reach = 6 * self.s;
         candidates
-            .into_iter()
             .find(|&(x0, y0)| {
                 !ink.iter().any(|&(x, y)| {
                     x >= x0 - reach && x <= x0 + w + reach && y >= y0 - reach && y <= y0 + h + reach

@@ -375,4 +375,28 @@ mod tests {
             }
         }
     }
+
+    /// No `damping` in the mission file: ζ₁ is 0 in every tank, and the figure says so, and draws the ζ the closed
+    /// loop gives such a mode (so the axis spans 0 to it); without an `[autopilot]` the axis runs from 0 to 0.01.
+    #[test]
+    fn an_undamped_mission_says_so_and_shows_the_closed_loop_zeta() {
+        let mission = preset("voyager-1973").unwrap();
+        let timeline = fly(&mission, &FlyOptions::default()).unwrap();
+        let damping = |loop_zeta: Option<f64>| {
+            figures(&mission, &timeline, UnitSystem::Si, loop_zeta)
+                .into_iter()
+                .find(|f| f.stem == "02-retro-damping_1")
+                .unwrap()
+        };
+        let with = damping(Some(0.005));
+        assert_eq!(with.figure.notes.len(), 1, "{:?}", with.figure.notes);
+        let reference = with.figure.series.last().unwrap();
+        assert_eq!(reference.style, Style::Dotted);
+        assert!(reference.points.iter().all(|p| p.1 == 0.005));
+        assert!(with.caption.contains("ζ = 0.005"), "{}", with.caption);
+        assert!(with.figure.y_include.contains(&0.0));
+        let without = damping(None);
+        assert_eq!(without.figure.series.len(), 4);
+        assert!(without.figure.y_include.contains(&0.01));
+    }
 }

@@ -173,8 +173,21 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
             "max Re λ",
             curve(&|p| Some(p.analysis.max_real_part_1_s)),
             Style::Line,
-        )),
+        ))
+        .with_y_include(0.0),
     );
+    // The stability boundary, drawn so that a curve above it reads as unstable at a glance.
+    let real = match (points.first(), points.last()) {
+        (Some(first), Some(last)) => real.with_series(
+            Series::new(
+                "Re λ = 0: above, unstable",
+                vec![(powered(first), 0.0), (powered(last), 0.0)],
+                Style::Dotted,
+            )
+            .with_color(REFERENCE),
+        ),
+        _ => real,
+    };
     out.push(StabilityFigure {
         stem: "06-max-real-part".into(),
         caption: "The largest real part of any closed-loop pole (above 0: unstable)".into(),
@@ -266,9 +279,80 @@ fn pole_figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigu
             figure: figure(
                 "Closed-loop poles near the imaginary axis",
                 &|re| re >= -strip,
-                right.max(0.1 * strip),
+                (1.5 * max_re).max(0.05 * strip),
             )
             .with_x_include(-strip),
         },
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use slosh::control::{Autopilot, StabilityOptions, VehicleGeometry, sweep};
+    use slosh::mission::{FlyOptions, presets};
+
+    fn sweep_of(name: &str) -> (Mission, StabilitySweep) {
+        let preset = presets().iter().find(|p| p.name == name).unwrap();
+        let mission = Mission::from_toml_str(preset.toml, name).unwrap();
+        let autopilot = Autopilot::from_toml_str(preset.toml, name)
+            .unwrap()
+            .unwrap();
+        let geometry = VehicleGeometry::from_mission(&mission).unwrap();
+        let options = StabilityOptions {
+            fly: FlyOptions {
+                step_s: 20.0,
+                n_modes: 1,
+            },
+            ..StabilityOptions::default()
+        };
+        let result = sweep(&mission, &geometry, &autopilot, &options).unwrap();
+        (mission, result)
+    }
+
+    /// voyager-maximum's orbit trim: every right-half-plane pole is drawn as a red cross, and both pole figures
+    /// reach right of the largest real part by half of it, so no unstable pole sits on the frame; the near-axis
+    /// figure is at most a few times wider than the slosh poles' reach, so they are not squeezed onto Re = 0.
+    #[test]
+    fn unstable_poles_are_red_and_inside_the_frame() {
+        let (mission, result) = sweep_of("voyager-maximum");
+        let max_re = result
+            .points
+            .iter()
+            .map(|p| p.analysis.max_real_part_1_s)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(max_re > 0.05, "{max_re}");
+        let figures = pole_figures(&mission, &result);
+        assert_eq!(figures[1].stem, "01-poles-near-axis");
+        for f in &figures {
+            let unstable = f
+                .figure
+                .series
+                .iter()
+                .find(|s| s.style == Style::Crosses)
+                .unwrap();
+            assert_eq!(unstable.color, Some(ALARM));
+            assert!(unstable.points.iter().all(|p| p.0 > 0.0));
+            let right = f.figure.x_include.iter().copied().fold(f64::MIN, f64::max);
+            assert!(right >= 1.5 * max_re - 1e-12, "{}: {right}", f.stem);
+            assert!(f.figure.markers.iter().any(|m| m.x == 0.0));
+        }
+        let left = figures[1]
+            .figure
+            .x_include
+            .iter()
+            .copied()
+            .fold(0.0, f64::min);
+        assert!((-10.0 * max_re.max(0.3)..-0.05).contains(&left), "{left}");
+    }
+
+    /// A stable mission has no unstable series, and Re = 0 still stands off the frame.
+    #[test]
+    fn a_stable_mission_has_no_unstable_series() {
+        let (mission, result) = sweep_of("voyager-1973");
+        for f in pole_figures(&mission, &result) {
+            assert!(f.figure.series.iter().all(|s| s.style != Style::Crosses));
+            assert!(f.figure.x_include.iter().any(|&x| x > 0.0), "{}", f.stem);
+        }
+    }
 }
