@@ -284,7 +284,7 @@ fn swatch<DB: DrawingBackend>(
         Style::Line => root.draw(&PathElement::new(ends, line)),
         Style::Dashed | Style::Dotted => {
             let (on, off) = dash(style, s as u32);
-            root.draw(&DashedPathElement::new(ends.into_iter(), on, off, line))
+            root.draw(&DashedPathElement::new(ends, on, off, line))
         }
         Style::Markers => root.draw(&Circle::new((x + 15 * s, y), 3 * s, color.filled())),
         Style::Crosses => root.draw(&Cross::new((x + 15 * s, y), 5 * s, line)),

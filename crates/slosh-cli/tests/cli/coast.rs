@@ -112,8 +112,8 @@ fn the_cruise_preset_reports_its_coast_outside_the_model() {
                 .is_some_and(|x| x == "svg")
         })
         .count();
-    // Ten figures per burn and the six closed-loop figures of the [autopilot] section.
-    assert_eq!(svgs, 30 + 6);
+    // Ten figures per burn and the seven closed-loop figures of the [autopilot] section.
+    assert_eq!(svgs, 30 + 7);
 }
 
 #[test]

@@ -120,14 +120,21 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
         figure: frequency,
     });
 
+    // One curve over the mission, broken (a non-finite point) between maneuvers: a margin does not run on from one
+    // burn's cut-off to the next one's ignition.
     let curve = |value: &dyn Fn(&slosh::control::StabilityPoint) -> Option<f64>| {
-        decimate(
-            points
-                .iter()
-                .filter_map(|p| value(p).map(|v| (powered(p), v)))
-                .collect(),
-            MAX_POINTS,
-        )
+        let mut out = Vec::new();
+        let mut previous = None;
+        for p in points {
+            if let Some(v) = value(p) {
+                if previous.is_some_and(|k| k != p.maneuver) {
+                    out.push((powered(p), f64::NAN));
+                }
+                out.push((powered(p), v));
+                previous = Some(p.maneuver);
+            }
+        }
+        decimate(out, MAX_POINTS)
     };
     let gain = mark(
         Figure::new(
