@@ -85,6 +85,11 @@ pub struct StabilityArgs {
     /// Print each burn's worst case (points unstable, margins, slosh damping) as JSON on stdout instead of the text.
     #[arg(long)]
     pub json: bool,
+    /// Exit with status 3 (after writing every output) when the closed loop is unstable at any analysed point, for
+    /// scripts and CI. Without it the exit status is 0 and the instability is a warning on stdout, in summary.json
+    /// and at the top of report.html.
+    #[arg(long)]
+    pub deny_unstable: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -245,6 +250,11 @@ pub struct FlyArgs {
     /// burn's closed-loop worst case (`closed_loop`).
     #[arg(long)]
     pub json: bool,
+    /// Exit with status 3 (after writing every output) when the mission has an [autopilot] and its closed loop is
+    /// unstable at any analysed point, for scripts and CI. Without it the exit status is 0 and the instability is a
+    /// warning on stdout, in summary.json and at the top of report.html.
+    #[arg(long)]
+    pub deny_unstable: bool,
 }
 
 /// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`

@@ -5,7 +5,7 @@
 use slosh::control::StabilitySweep;
 use slosh::mission::Mission;
 
-use crate::plot::{Figure, MAX_POINTS, Series, Style, decimate};
+use crate::plot::{ALARM, Figure, MAX_POINTS, REFERENCE, Series, Style, decimate};
 
 /// One figure as written: `plots/{stem}.svg` and `.png`, and in the report under its caption.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,35 +75,7 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
     };
     let mut out = Vec::new();
 
-    let mut poles = Figure::new(
-        "Closed-loop poles over the mission (upper half plane)",
-        "real part (1/s)",
-        "imaginary part (rad/s)",
-    );
-    for (k, maneuver) in mission.maneuvers.iter().enumerate() {
-        let cloud: Vec<(f64, f64)> = points
-            .iter()
-            .filter(|p| p.maneuver == k)
-            .flat_map(|p| {
-                p.analysis
-                    .poles
-                    .iter()
-                    .filter(|z| z.im >= 0.0)
-                    .map(|z| (z.re, z.im))
-            })
-            .collect();
-        poles = poles.with_series(Series::new(
-            maneuver.name.clone(),
-            decimate(cloud, 4 * MAX_POINTS),
-            Style::Markers,
-        ));
-    }
-    out.push(StabilityFigure {
-        stem: "01-poles".into(),
-        caption: "Closed-loop pole tracks: every pole with Im ≥ 0 at every output time, one colour per maneuver"
-            .into(),
-        figure: poles,
-    });
+    out.extend(pole_figures(mission, result));
 
     let mut damping = mark(Figure::new(
         "Closed-loop damping ratio of each slosh mode",
@@ -114,14 +86,17 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
         damping = damping.with_series(series);
     }
     if let (Some(first), Some(last)) = (points.first(), points.last()) {
-        damping = damping.with_series(Series::new(
-            format!("threshold {}", result.autopilot.damping_threshold),
-            vec![
-                (powered(first), result.autopilot.damping_threshold),
-                (powered(last), result.autopilot.damping_threshold),
-            ],
-            Style::Dashed,
-        ));
+        damping = damping.with_series(
+            Series::new(
+                format!("threshold {}", result.autopilot.damping_threshold),
+                vec![
+                    (powered(first), result.autopilot.damping_threshold),
+                    (powered(last), result.autopilot.damping_threshold),
+                ],
+                Style::Dotted,
+            )
+            .with_color(REFERENCE),
+        );
     }
     out.push(StabilityFigure {
         stem: "02-slosh-damping".into(),
@@ -145,14 +120,21 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
         figure: frequency,
     });
 
+    // One curve over the mission, broken (a non-finite point) between maneuvers: a margin does not run on from one
+    // burn's cut-off to the next one's ignition.
     let curve = |value: &dyn Fn(&slosh::control::StabilityPoint) -> Option<f64>| {
-        decimate(
-            points
-                .iter()
-                .filter_map(|p| value(p).map(|v| (powered(p), v)))
-                .collect(),
-            MAX_POINTS,
-        )
+        let mut out = Vec::new();
+        let mut previous = None;
+        for p in points {
+            if let Some(v) = value(p) {
+                if previous.is_some_and(|k| k != p.maneuver) {
+                    out.push((powered(p), f64::NAN));
+                }
+                out.push((powered(p), v));
+                previous = Some(p.maneuver);
+            }
+        }
+        decimate(out, MAX_POINTS)
     };
     let gain = mark(
         Figure::new(
@@ -198,12 +180,186 @@ pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigur
             "max Re λ",
             curve(&|p| Some(p.analysis.max_real_part_1_s)),
             Style::Line,
-        )),
+        ))
+        .with_y_include(0.0),
     );
+    // The stability boundary, drawn so that a curve above it reads as unstable at a glance.
+    let real = match (points.first(), points.last()) {
+        (Some(first), Some(last)) => real.with_series(
+            Series::new(
+                "Re λ = 0: above, unstable",
+                vec![(powered(first), 0.0), (powered(last), 0.0)],
+                Style::Dotted,
+            )
+            .with_color(REFERENCE),
+        ),
+        _ => real,
+    };
     out.push(StabilityFigure {
         stem: "06-max-real-part".into(),
         caption: "The largest real part of any closed-loop pole (above 0: unstable)".into(),
         figure: real,
     });
     out
+}
+
+/// The closed-loop poles in the upper half plane: the whole cloud, and the strip along the imaginary axis where the
+/// slosh poles sit, scaled so that a pole right of it (unstable, a red cross) is clear of the frame and of the
+/// `Re = 0` line.
+fn pole_figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigure> {
+    let points = &result.points;
+    let upper = |k: usize| {
+        points
+            .iter()
+            .filter(move |p| p.maneuver == k)
+            .flat_map(|p| p.analysis.poles.iter().filter(|z| z.im >= 0.0))
+    };
+    let unstable: Vec<(f64, f64)> = (0..mission.maneuvers.len())
+        .flat_map(upper)
+        .filter(|z| z.re > 0.0)
+        .map(|z| (z.re, z.im))
+        .collect();
+    let max_re = unstable.iter().map(|p| p.0).fold(0.0, f64::max);
+    // The strip: as wide as the most damped slosh pole reaches left, and twice the most unstable pole's real part
+    // to the right, so that pole sits well inside the frame.
+    let slosh_reach = points
+        .iter()
+        .flat_map(|p| p.analysis.slosh.iter().map(|s| -s.pole.re))
+        .filter(|r| r.is_finite())
+        .fold(0.0, f64::max);
+    let strip = 1.2 * slosh_reach.max(2.0 * max_re).max(1e-3);
+    let figure = |title: &str, keep: &dyn Fn(f64) -> bool, right: f64| {
+        let mut figure = Figure::new(title, "real part (1/s)", "imaginary part (rad/s)")
+            .with_marker(0.0, "Re = 0")
+            .with_x_include(right);
+        for (k, maneuver) in mission.maneuvers.iter().enumerate() {
+            let cloud: Vec<(f64, f64)> = upper(k)
+                .filter(|z| z.re <= 0.0 && keep(z.re))
+                .map(|z| (z.re, z.im))
+                .collect();
+            if !cloud.is_empty() {
+                figure = figure.with_series(Series::new(
+                    maneuver.name.clone(),
+                    decimate(cloud, 4 * MAX_POINTS),
+                    Style::Markers,
+                ));
+            }
+        }
+        if !unstable.is_empty() {
+            figure = figure.with_series(
+                Series::new(
+                    format!("Re > 0: unstable ({} poles)", unstable.len()),
+                    decimate(unstable.clone(), 4 * MAX_POINTS),
+                    Style::Crosses,
+                )
+                .with_color(ALARM),
+            );
+        }
+        figure
+    };
+    // Right of Re = 0: room for the unstable poles, and at least a twentieth of the plot so the line is off the frame.
+    let min_re = (0..mission.maneuvers.len())
+        .flat_map(upper)
+        .map(|z| z.re)
+        .filter(|r| r.is_finite())
+        .fold(0.0, f64::min);
+    let right = (1.5 * max_re).max(-0.05 * min_re);
+    vec![
+        StabilityFigure {
+            stem: "01-poles".into(),
+            caption: "Closed-loop pole tracks: every pole with Im ≥ 0 at every output time, one colour per \
+                      maneuver; unstable poles (Re > 0) as red crosses"
+                .into(),
+            figure: figure(
+                "Closed-loop poles over the mission (upper half plane)",
+                &|_| true,
+                right,
+            ),
+        },
+        StabilityFigure {
+            stem: "01-poles-near-axis".into(),
+            caption: format!(
+                "The same poles near the imaginary axis (Re from {:.3} 1/s), where the slosh poles sit: an unstable \
+                 one shows right of the Re = 0 line",
+                -strip
+            ),
+            figure: figure(
+                "Closed-loop poles near the imaginary axis",
+                &|re| re >= -strip,
+                (1.5 * max_re).max(0.05 * strip),
+            )
+            .with_x_include(-strip),
+        },
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use slosh::control::{Autopilot, StabilityOptions, VehicleGeometry, sweep};
+    use slosh::mission::{FlyOptions, presets};
+
+    fn sweep_of(name: &str) -> (Mission, StabilitySweep) {
+        let preset = presets().iter().find(|p| p.name == name).unwrap();
+        let mission = Mission::from_toml_str(preset.toml, name).unwrap();
+        let autopilot = Autopilot::from_toml_str(preset.toml, name)
+            .unwrap()
+            .unwrap();
+        let geometry = VehicleGeometry::from_mission(&mission).unwrap();
+        let options = StabilityOptions {
+            fly: FlyOptions {
+                step_s: 20.0,
+                n_modes: 1,
+            },
+            ..StabilityOptions::default()
+        };
+        let result = sweep(&mission, &geometry, &autopilot, &options).unwrap();
+        (mission, result)
+    }
+
+    /// voyager-maximum's orbit trim: every right-half-plane pole is drawn as a red cross, and both pole figures
+    /// reach right of the largest real part by half of it, so no unstable pole sits on the frame; the near-axis
+    /// figure is at most a few times wider than the slosh poles' reach, so they are not squeezed onto Re = 0.
+    #[test]
+    fn unstable_poles_are_red_and_inside_the_frame() {
+        let (mission, result) = sweep_of("voyager-maximum");
+        let max_re = result
+            .points
+            .iter()
+            .map(|p| p.analysis.max_real_part_1_s)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(max_re > 0.05, "{max_re}");
+        let figures = pole_figures(&mission, &result);
+        assert_eq!(figures[1].stem, "01-poles-near-axis");
+        for f in &figures {
+            let unstable = f
+                .figure
+                .series
+                .iter()
+                .find(|s| s.style == Style::Crosses)
+                .unwrap();
+            assert_eq!(unstable.color, Some(ALARM));
+            assert!(unstable.points.iter().all(|p| p.0 > 0.0));
+            let right = f.figure.x_include.iter().copied().fold(f64::MIN, f64::max);
+            assert!(right >= 1.5 * max_re - 1e-12, "{}: {right}", f.stem);
+            assert!(f.figure.markers.iter().any(|m| m.x == 0.0));
+        }
+        let left = figures[1]
+            .figure
+            .x_include
+            .iter()
+            .copied()
+            .fold(0.0, f64::min);
+        assert!((-10.0 * max_re.max(0.3)..-0.05).contains(&left), "{left}");
+    }
+
+    /// A stable mission has no unstable series, and Re = 0 still stands off the frame.
+    #[test]
+    fn a_stable_mission_has_no_unstable_series() {
+        let (mission, result) = sweep_of("voyager-1973");
+        for f in pole_figures(&mission, &result) {
+            assert!(f.figure.series.iter().all(|s| s.style != Style::Crosses));
+            assert!(f.figure.x_include.iter().any(|&x| x > 0.0), "{}", f.stem);
+        }
+    }
 }
