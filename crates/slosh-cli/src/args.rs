@@ -51,6 +51,13 @@ pub enum Command {
     /// Writes stability.csv, poles.csv, stability.json, report.html and plots/ (SVG and PNG) into --out, all or
     /// nothing. With no mission file and no --preset it analyses the preset voyager-1973.
     Stability(StabilityArgs),
+    /// The vehicle's pitch-plane plant with every tank's slosh modes, as a state space with named states, inputs
+    /// and outputs: open loop (input: the gimbal command) and closed with the mission's [autopilot], at points of a
+    /// flown mission.
+    ///
+    /// Writes plant.json, plant.py (python-control) and plant.m (MATLAB) into --out, all or nothing. With no
+    /// mission file and no --preset it uses the preset voyager-1973.
+    Plant(PlantArgs),
     /// Parameters for other tools, from a flown mission.
     #[command(subcommand)]
     Export(ExportCommand),
@@ -73,6 +80,35 @@ pub struct StabilityArgs {
     /// Output time step, with a unit (e.g. 1s). The end of every burn is analysed as well.
     #[arg(long, default_value = "1s", allow_hyphen_values = true)]
     pub step: String,
+}
+
+#[derive(Debug, Args)]
+pub struct PlantArgs {
+    /// A mission file with vehicle geometry and an [autopilot] table (docs/mission-file.md). Give this or --preset.
+    #[arg(conflicts_with = "preset")]
+    pub mission: Option<std::path::PathBuf>,
+    /// A built-in mission (see `slosh presets`); voyager-1973 when no mission file is given.
+    #[arg(long)]
+    pub preset: Option<String>,
+    /// The maneuver, by name: needed with --at; with --step, only its output times.
+    #[arg(long)]
+    pub maneuver: Option<String>,
+    /// Times from the maneuver's ignition, with a unit, comma-separated; `end` is the cut-off (e.g. 0s,100s,end).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub at: Vec<String>,
+    /// Instead of --at: every output time of the mission (or of --maneuver) at this step, with a unit (e.g. 10s);
+    /// the end of every burn too. Times outside the model (coasts, Bo <= 10) are listed, not written.
+    #[arg(long, conflicts_with = "at", allow_hyphen_values = true)]
+    pub step: Option<String>,
+    /// Number of lateral slosh modes per tank in the plant (as `slosh stability`).
+    #[arg(long, default_value_t = 1)]
+    pub modes: usize,
+    /// Output directory; its plant.* files are replaced when the command succeeds, untouched when it fails.
+    #[arg(long, default_value = "slosh-plant")]
+    pub out: std::path::PathBuf,
+    /// Print plant.json to stdout instead of the text summary (the files are written either way).
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Subcommand)]

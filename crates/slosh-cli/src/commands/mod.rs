@@ -6,6 +6,7 @@ pub mod compare;
 pub mod export;
 pub mod fly;
 pub mod pitch;
+pub mod plant;
 pub mod response;
 pub mod shape;
 pub mod stability;

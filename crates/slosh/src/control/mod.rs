@@ -4,6 +4,8 @@
 //! - [`config`]: the `[autopilot]` table of the mission file ([`Autopilot`]) and the vehicle geometry it needs;
 //! - [`vehicle`]: mass properties along the flown [`crate::mission::Timeline`] and the frozen-time [`PitchPlane`];
 //! - [`plant`]: the linear state space of plant, actuator and autopilot ([`LoopModel`]);
+//! - [`named`]: that state space with named states, inputs and outputs, open and closed loop ([`VehiclePlant`]), and
+//!   the python-control and MATLAB scripts that build it;
 //! - [`stability`]: closed-loop poles, slosh damping, gain and phase margins, over a whole mission.
 //!
 //! ## The equations
@@ -62,11 +64,13 @@
 //! frequency with no matrix work inside the frequency loop (see [`stability`]).
 
 pub mod config;
+pub mod named;
 pub mod plant;
 pub mod stability;
 pub mod vehicle;
 
 pub use config::{Autopilot, DEFAULT_DAMPING_THRESHOLD, DEFAULT_SLOSH_DAMPING_RATIO};
+pub use named::{NamedStateSpace, PlantPoint, VehiclePlant, matlab_script, plant_at, python_script};
 pub use plant::{LoopModel, StateKind};
 pub use stability::{
     Analysis, Crossover, Pole, SkippedTime, SloshPole, StabilityOptions, StabilityPoint,

@@ -9,6 +9,7 @@ mod dynamic_similarity;
 mod memo_example;
 mod mission;
 mod numeric;
+mod plant;
 mod pitch;
 mod pitch_response;
 mod properties;
