@@ -13,9 +13,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use crate::args::{Cli, Command};
-use crate::commands::{
-    compare, export, fly, pitch, plant, response, shape, stability, tank, tf,
-};
+use crate::commands::{compare, export, fly, pitch, plant, response, shape, stability, tank, tf};
 use crate::input::CliError;
 
 fn main() -> ExitCode {

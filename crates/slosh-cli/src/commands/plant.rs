@@ -129,7 +129,9 @@ pub fn run(args: &PlantArgs) -> Result<(), CliError> {
             args.step.as_deref().unwrap_or(""),
             format!(
                 "no output time is inside the model ({})",
-                skipped.first().map_or("no burn", |s: &Skipped| s.reason.as_str())
+                skipped
+                    .first()
+                    .map_or("no burn", |s: &Skipped| s.reason.as_str())
             ),
         ));
     }

@@ -9,6 +9,7 @@ mod docs;
 mod export;
 mod fly;
 mod pitch;
+mod plant;
 mod report_browser;
 mod shape;
 mod stability;

@@ -531,3 +531,28 @@ fn tf_and_response_plots_in_english_units() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The generated scripts name every state, input and output, and never print negative zero (`-0e0`).
+#[test]
+fn state_space_scripts_are_named_and_have_no_negative_zero() {
+    let dir = scratch("tf-names");
+    let out = dir.join("tf");
+    let output = run(&with(
+        "tf",
+        &["--points", "20", "--out", out.to_str().unwrap()],
+    ));
+    assert_eq!(output.status.code(), Some(0));
+    let py = std::fs::read_to_string(out.join("state_space.py")).unwrap();
+    assert!(
+        py.contains("states=[\"u_1_m\", \"u_1_dot_m_s\"")
+            && py.contains("inputs=[\"tank_accel_m_s2\"]")
+            && py.contains("outputs=[\"force_n\", \"moment_n_m\"]"),
+        "{py}"
+    );
+    let m = std::fs::read_to_string(out.join("state_space.m")).unwrap();
+    assert!(m.contains("'StateName', {'u_1_m', 'u_1_dot_m_s'"), "{m}");
+    for text in [&py, &m] {
+        assert!(!text.contains("-0e0"), "{text}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

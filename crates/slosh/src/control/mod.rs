@@ -70,7 +70,9 @@ pub mod stability;
 pub mod vehicle;
 
 pub use config::{Autopilot, DEFAULT_DAMPING_THRESHOLD, DEFAULT_SLOSH_DAMPING_RATIO};
-pub use named::{NamedStateSpace, PlantPoint, VehiclePlant, matlab_script, plant_at, python_script};
+pub use named::{
+    NamedStateSpace, PlantPoint, VehiclePlant, matlab_script, plant_at, python_script,
+};
 pub use plant::{LoopModel, StateKind};
 pub use stability::{
     Analysis, Crossover, Pole, SkippedTime, SloshPole, StabilityOptions, StabilityPoint,

@@ -62,7 +62,10 @@ fn rigid_vehicle_transfer_functions_equal_the_hand_derived_ones() {
         let filter = ap.rate_filter_s * s + 1.0;
         let open = response(&plant.open_loop, "gimbal_command_rad", "pitch_rad", s);
         let expected = -mu / (s * s * lag);
-        assert!((open - expected).norm() < 1e-12 * expected.norm(), "{omega}");
+        assert!(
+            (open - expected).norm() < 1e-12 * expected.norm(),
+            "{omega}"
+        );
         let accel = response(
             &plant.open_loop,
             "gimbal_command_rad",
@@ -70,15 +73,24 @@ fn rigid_vehicle_transfer_functions_equal_the_hand_derived_ones() {
             s,
         );
         let expected = a * (expected + 1.0 / lag);
-        assert!((accel - expected).norm() < 1e-12 * expected.norm(), "{omega}");
+        assert!(
+            (accel - expected).norm() < 1e-12 * expected.norm(),
+            "{omega}"
+        );
 
         let delta = s * s * lag * filter + mu * (ap.kp * filter + ap.kd_s * s);
         let command = response(&plant.closed_loop, "pitch_command_rad", "pitch_rad", s);
         let expected = mu * ap.kp * filter / delta;
-        assert!((command - expected).norm() < 1e-12 * expected.norm(), "{omega}");
+        assert!(
+            (command - expected).norm() < 1e-12 * expected.norm(),
+            "{omega}"
+        );
         let disturbance = response(&plant.closed_loop, "gimbal_disturbance_rad", "pitch_rad", s);
         let expected = -mu * filter / delta;
-        assert!((disturbance - expected).norm() < 1e-12 * expected.norm(), "{omega}");
+        assert!(
+            (disturbance - expected).norm() < 1e-12 * expected.norm(),
+            "{omega}"
+        );
     }
 }
 
@@ -133,7 +145,10 @@ fn names_and_shapes_agree() {
         assert!(sys.states.contains(&"slosh_fuel-1_2_rate_m_s".to_string()));
         assert!(sys.outputs.contains(&"slosh_oxidizer-2_1_m".to_string()));
         for row in sys.a.iter().chain(&sys.b).chain(&sys.c) {
-            assert!(row.iter().all(|v| v.is_finite() && !(*v == 0.0 && v.is_sign_negative())));
+            assert!(
+                row.iter()
+                    .all(|v| v.is_finite() && !(*v == 0.0 && v.is_sign_negative()))
+            );
         }
     }
     // 1 + 2 × 8 slosh + gimbal + pitch open loop; the rate filter added closed.
