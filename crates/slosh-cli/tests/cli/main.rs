@@ -8,6 +8,7 @@ mod compare;
 mod docs;
 mod export;
 mod fly;
+mod model_table;
 mod pitch;
 mod plant;
 mod report_browser;

@@ -5,6 +5,7 @@
 //! - [`config`]: the TOML mission file and the validated [`Mission`] (field reference: `docs/mission-file.md`);
 //! - [`fly()`]: the [`Timeline`] of models over burn time;
 //! - [`output`]: the tidy CSV writer and the serializable JSON views;
+//! - [`model_table`]: every tank's model at the ignition and cut-off of every maneuver (`summary.json`, the report);
 //! - [`presets()`]: the memo's missions (§II.F, Appendix B), embedded in the library.
 //!
 //! ```
@@ -23,6 +24,7 @@ mod check;
 pub mod compare;
 pub mod config;
 pub mod fly;
+pub mod model_table;
 pub mod output;
 mod outside;
 pub mod true_shape;

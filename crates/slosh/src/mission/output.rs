@@ -455,6 +455,8 @@ pub struct SummaryRecord<'a> {
     /// Per tank, the error bound of its true-shape fill table; null for the analytic equivalent cylinder.
     pub shape_tables: &'a [Option<crate::numeric::TableError>],
     pub notes: &'static [&'static str],
+    /// Per maneuver, per tank, the model at ignition and cut-off ([`super::model_table`]).
+    pub model_table: super::model_table::ModelTable,
 }
 
 /// What the flight does not model, stated in every summary.
@@ -482,6 +484,7 @@ impl<'a> SummaryRecord<'a> {
             warnings: &timeline.warnings,
             shape_tables: &timeline.shape_tables,
             notes: NOTES,
+            model_table: super::model_table::ModelTable::new(mission, timeline),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! `slosh fly`: fly a mission and write its timeline and summary, all or nothing; `slosh presets`.
 
+pub mod model_table;
 pub mod plots;
 pub mod report;
 

@@ -16,6 +16,9 @@ pub fn report(
     let mut report = Report::new(format!("slosh fly: {}", mission.name));
     report.sections.push(inputs(mission, timeline, units));
     report.sections.push(summary(timeline, units));
+    report
+        .sections
+        .push(super::model_table::section(mission, timeline, units));
     for (k, maneuver) in mission.maneuvers.iter().enumerate() {
         let mut section = Section::new(format!("Maneuver {}: {}", k + 1, maneuver.name));
         if let (ManeuverKind::Coast(coast), Some(summary)) =
