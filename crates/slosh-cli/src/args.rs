@@ -100,8 +100,8 @@ pub struct PlantArgs {
     /// the end of every burn too. Times outside the model (coasts, Bo <= 10) are listed, not written.
     #[arg(long, conflicts_with = "at", allow_hyphen_values = true)]
     pub step: Option<String>,
-    /// Number of lateral slosh modes per tank in the plant (as `slosh stability`).
-    #[arg(long, default_value_t = 1)]
+    /// Number of lateral slosh modes per tank in the plant (3, as `slosh fly` and `slosh stability`).
+    #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Output directory; its plant.* files are replaced when the command succeeds, untouched when it fails.
     #[arg(long, default_value = "slosh-plant")]

@@ -311,31 +311,35 @@ fn print_summary(
         mission.source
     )?;
     if let Some(p) = record.points.first() {
+        let (open, closed) = (&p.plant.open_loop, &p.plant.closed_loop);
+        let added: Vec<&str> = closed
+            .states
+            .iter()
+            .filter(|s| !open.states.contains(s))
+            .map(String::as_str)
+            .collect();
         writeln!(
             out,
-            "  open loop:   {} states ({}), input {}",
-            p.plant.open_loop.states.len(),
-            p.plant.open_loop.states.join(", "),
-            p.plant.open_loop.inputs.join(", ")
+            "  open loop:   {} states, input {}",
+            open.states.len(),
+            open.inputs.join(", ")
         )?;
         writeln!(
             out,
             "  closed loop: {} states (+ {}), inputs {}",
-            p.plant.closed_loop.states.len(),
-            p.plant
-                .closed_loop
-                .states
-                .iter()
-                .filter(|s| !p.plant.open_loop.states.contains(s))
-                .cloned()
-                .collect::<Vec<_>>()
-                .join(", "),
-            p.plant.closed_loop.inputs.join(", ")
+            closed.states.len(),
+            if added.is_empty() {
+                "none".to_string()
+            } else {
+                added.join(", ")
+            },
+            closed.inputs.join(", ")
         )?;
         writeln!(
             out,
-            "  outputs:     {}",
-            p.plant.open_loop.outputs.join(", ")
+            "  outputs:     {} and {} slosh displacements (names in plant.json)",
+            open.outputs[..4].join(", "),
+            open.outputs.len() - 4
         )?;
     }
     for p in record.points.iter().take(20) {
