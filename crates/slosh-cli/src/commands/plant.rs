@@ -186,12 +186,12 @@ fn plant_error(mission: &Mission, error: ControlError, arg: &str, value: &str) -
 }
 
 /// The rows of one output time (one per tank) of `maneuver`, by a test on t.
-fn time_rows<'a>(
-    timeline: &'a Timeline,
+fn time_rows(
+    timeline: &Timeline,
     n_tanks: usize,
     maneuver: usize,
     pick: impl Fn(&[TimelineRow]) -> bool,
-) -> Option<&'a [TimelineRow]> {
+) -> Option<&[TimelineRow]> {
     timeline
         .rows
         .chunks(n_tanks)
@@ -244,8 +244,8 @@ fn at_times(
             None => timeline
                 .rows
                 .chunks(n_tanks)
-                .filter(|rows| rows[0].maneuver == maneuver)
-                .last(),
+                .rev()
+                .find(|rows| rows[0].maneuver == maneuver),
         }
         .ok_or_else(|| {
             let burn = timeline.maneuvers[maneuver].burn_time_s;

@@ -115,8 +115,8 @@ impl VehiclePlant {
                 // ü_i is the row of u̇_i in A (δ_c enters the gimbal's row only).
                 StateKind::SloshRate { coordinate } => {
                     let share = plane.slosh[coordinate].mass_kg / plane.mass_kg;
-                    for j in 0..ns {
-                        c_rows[3][j] -= share * model.a_open[(index, j)];
+                    for (j, cell) in c_rows[3].iter_mut().enumerate() {
+                        *cell -= share * model.a_open[(index, j)];
                     }
                 }
                 StateKind::SloshDisplacement { .. } => {
