@@ -8,7 +8,7 @@ use serde::Serialize;
 use slosh::control::{
     Autopilot, ControlError, PlantPoint, VehicleGeometry, matlab_script, plant_at, python_script,
 };
-use slosh::mission::{FlyOptions, Mission, MissionError, Timeline, TimelineRow};
+use slosh::mission::{FlyOptions, Mission, MissionError, Timeline, TimelineRow, fly};
 use slosh::units::Dimension;
 
 use crate::args::PlantArgs;
@@ -174,7 +174,7 @@ fn maneuver_names(mission: &Mission) -> String {
 /// mission file's.
 fn plant_error(mission: &Mission, error: ControlError, arg: &str, value: &str) -> CliError {
     match error {
-        ControlError::Plant { context, problem } if problem.contains("outside the model") => {
+        ControlError::Outside { context, problem } => {
             CliError::input(arg, value, format!("{context}: {problem}"))
         }
         ControlError::Mission(other) => CliError::Mission(other),
@@ -237,8 +237,20 @@ fn at_times(
             Some(t) if t > 0.0 => format!("{t}s"),
             _ => "1s".to_string(),
         };
-        let options: FlyOptions = fly_options(&step, args.modes)?;
-        let timeline = fly_mission(mission, &options, &step)?;
+        let options: FlyOptions = fly_options(&step, args.modes).map_err(|e| match e {
+            CliError::Input { arg, problem, .. } if arg == "--step" => {
+                CliError::input("--at", text, problem)
+            }
+            other => other,
+        })?;
+        let timeline = fly(mission, &options).map_err(|e| match e {
+            MissionError::Option {
+                option: "step_s",
+                problem,
+            } => CliError::input("--at", text, problem),
+            MissionError::Option { problem, .. } => CliError::input("--modes", args.modes, problem),
+            other => CliError::Mission(other),
+        })?;
         let rows = match at_s {
             Some(t) => time_rows(&timeline, n_tanks, maneuver, |rows| rows[0].t_s == t),
             None => timeline
@@ -282,13 +294,11 @@ fn over_mission(
         }
         match plant_at(mission, geometry, autopilot, rows) {
             Ok(point) => points.push(point),
-            Err(ControlError::Plant { problem, .. }) if problem.contains("outside the model") => {
-                skipped.push(Skipped {
-                    maneuver: mission.maneuvers[first.maneuver].name.clone(),
-                    t_s: first.t_s,
-                    reason: problem,
-                })
-            }
+            Err(ControlError::Outside { problem, .. }) => skipped.push(Skipped {
+                maneuver: mission.maneuvers[first.maneuver].name.clone(),
+                t_s: first.t_s,
+                reason: problem,
+            }),
             Err(other) => return Err(plant_error(mission, other, "--step", step)),
         }
     }

@@ -151,6 +151,10 @@ fn plant_refuses_bad_points_with_one_line() {
         (&["--maneuver", "retro", "--at", "10"], &["--at '10'"]),
         (&["--step", "0s"], &["--step '0s'"]),
         (
+            &["--maneuver", "retro", "--at", "0.000001s"],
+            &["--at '0.000001s'", "rows"],
+        ),
+        (
             &["--maneuver", "retro", "--at", "0s", "--modes", "0"],
             &["--modes"],
         ),

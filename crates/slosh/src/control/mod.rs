@@ -90,6 +90,9 @@ pub enum ControlError {
     /// A frozen-time plant that cannot be built (no mass, no thrust, a singular mass matrix).
     #[error("{context}: {problem}")]
     Plant { context: String, problem: String },
+    /// An output time with no frozen-time model: a coast, or a tank outside the gravity-dominated model.
+    #[error("{context}: {problem}")]
+    Outside { context: String, problem: String },
     /// The QR iteration of an eigenvalue problem did not converge.
     #[error("{context}: the eigenvalue iteration did not converge")]
     Eigen { context: String },

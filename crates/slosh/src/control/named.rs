@@ -208,8 +208,8 @@ pub struct PlantPoint {
 }
 
 /// The plant at the output time of `rows` (one timeline row per tank, in tank order, of a flight of `mission`). A
-/// coast, or a tank outside the gravity-dominated model (Bo <= 10), has none: the error says why. A dry tank only
-/// carries no liquid.
+/// coast, or a tank outside the gravity-dominated model (Bo <= 10), has none: [`ControlError::Outside`] says why. A
+/// dry tank only carries no liquid.
 pub fn plant_at(
     mission: &Mission,
     geometry: &VehicleGeometry,
@@ -229,7 +229,7 @@ pub fn plant_at(
         .filter_map(|row| row.outside().map(|why| (row, why)))
         .find(|(_, why)| *why != OutsideModel::Dry)
     {
-        return Err(ControlError::Plant {
+        return Err(ControlError::Outside {
             context,
             problem: format!(
                 "tank '{}' is outside the model: {}",
