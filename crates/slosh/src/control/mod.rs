@@ -4,6 +4,8 @@
 //! - [`config`]: the `[autopilot]` table of the mission file ([`Autopilot`]) and the vehicle geometry it needs;
 //! - [`vehicle`]: mass properties along the flown [`crate::mission::Timeline`] and the frozen-time [`PitchPlane`];
 //! - [`plant`]: the linear state space of plant, actuator and autopilot ([`LoopModel`]);
+//! - [`named`]: that state space with named states, inputs and outputs, open and closed loop ([`VehiclePlant`]), and
+//!   the python-control and MATLAB scripts that build it;
 //! - [`stability`]: closed-loop poles, slosh damping, gain and phase margins, over a whole mission.
 //!
 //! ## The equations
@@ -62,11 +64,15 @@
 //! frequency with no matrix work inside the frequency loop (see [`stability`]).
 
 pub mod config;
+pub mod named;
 pub mod plant;
 pub mod stability;
 pub mod vehicle;
 
 pub use config::{Autopilot, DEFAULT_DAMPING_THRESHOLD, DEFAULT_SLOSH_DAMPING_RATIO};
+pub use named::{
+    NamedStateSpace, PlantPoint, VehiclePlant, matlab_script, plant_at, python_script,
+};
 pub use plant::{LoopModel, StateKind};
 pub use stability::{
     Analysis, Crossover, Pole, SkippedTime, SloshPole, StabilityOptions, StabilityPoint,
@@ -84,6 +90,9 @@ pub enum ControlError {
     /// A frozen-time plant that cannot be built (no mass, no thrust, a singular mass matrix).
     #[error("{context}: {problem}")]
     Plant { context: String, problem: String },
+    /// An output time with no frozen-time model: a coast, or a tank outside the gravity-dominated model.
+    #[error("{context}: {problem}")]
+    Outside { context: String, problem: String },
     /// The QR iteration of an eigenvalue problem did not converge.
     #[error("{context}: the eigenvalue iteration did not converge")]
     Eigen { context: String },

@@ -13,6 +13,7 @@ mod mission;
 mod numeric;
 mod pitch;
 mod pitch_response;
+mod plant;
 mod properties;
 mod response;
 mod transfer;

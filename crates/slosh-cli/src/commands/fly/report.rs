@@ -20,6 +20,9 @@ pub fn report(
     report
         .sections
         .push(summary(timeline, units, closed_loop_warnings));
+    report
+        .sections
+        .push(super::model_table::section(mission, timeline, units));
     for (k, maneuver) in mission.maneuvers.iter().enumerate() {
         let mut section = Section::new(format!("Maneuver {}: {}", k + 1, maneuver.name));
         if let (ManeuverKind::Coast(coast), Some(summary)) =
