@@ -36,6 +36,7 @@ pub mod geometry;
 pub mod mission;
 pub mod model;
 pub mod numeric;
+pub mod record;
 pub mod regime;
 pub mod transfer;
 pub mod units;

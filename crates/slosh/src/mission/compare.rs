@@ -11,7 +11,7 @@ use std::io::{self, Write};
 use serde::Serialize;
 
 use super::config::Mission;
-use super::fly::Timeline;
+use super::timeline::Timeline;
 
 /// One tank at one output time in both flights.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

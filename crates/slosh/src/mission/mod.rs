@@ -3,7 +3,7 @@
 //! propellant slosh model parameters vary with burn time during the various maneuvers").
 //!
 //! - [`config`]: the TOML mission file and the validated [`Mission`] (field reference: `docs/mission-file.md`);
-//! - [`fly()`]: the [`Timeline`] of models over burn time;
+//! - [`fly()`]: the [`Timeline`] of models over burn time ([`timeline`]: its rows and summaries);
 //! - [`output`]: the tidy CSV writer and the serializable JSON views;
 //! - [`presets()`]: the memo's missions (§II.F, Appendix B), embedded in the library.
 //!
@@ -19,12 +19,15 @@
 //! # Ok::<(), slosh::mission::MissionError>(())
 //! ```
 
+mod burn;
+mod burn_summary;
 mod check;
+mod coast;
 pub mod compare;
 pub mod config;
 pub mod fly;
 pub mod output;
-mod outside;
+pub mod timeline;
 pub mod true_shape;
 
 pub use crate::capillary::OutsideModel;
@@ -32,9 +35,10 @@ pub use config::{
     Burn, Coast, EndCondition, Engine, EquivalentCylinder, Location, Maneuver, ManeuverKind,
     MassItem, Mission, Role, Tank, TankShape,
 };
-pub use fly::{
+pub use fly::fly;
+pub use timeline::{
     FlyOptions, ManeuverSummary, Omega1Extremes, OutsideInterval, RowStatus, TankSummary, Timeline,
-    TimelineRow, fly,
+    TimelineRow,
 };
 
 /// Why a mission could not be read or flown. Display is always one line.

@@ -9,10 +9,10 @@ use std::io::{self, Write};
 use serde::Serialize;
 
 use crate::capillary::OutsideModel;
-use crate::export::ModelRecord;
+use crate::record::ModelRecord;
 
 use super::config::{EndCondition, EquivalentCylinder, ManeuverKind, Mission, Role};
-use super::fly::{ManeuverSummary, Timeline};
+use super::timeline::{ManeuverSummary, Timeline};
 
 /// The fixed columns of `timeline.csv`, before the per-mode ones.
 pub const CSV_LEADING_COLUMNS: [&str; 11] = [
@@ -144,7 +144,7 @@ struct CsvNames {
     empty_model: String,
 }
 
-fn format_rows(rows: &[super::fly::TimelineRow], names: &CsvNames, out: &mut Vec<u8>) {
+fn format_rows(rows: &[super::timeline::TimelineRow], names: &CsvNames, out: &mut Vec<u8>) {
     let mut floats = ryu::Buffer::new();
     let mut number = |out: &mut Vec<u8>, value: f64| {
         out.push(b',');

@@ -1,55 +1,17 @@
-//! Rows outside the model: the intervals a summary lists, and the rows of a coast.
+//! The rows of a coast, all outside the model.
 //!
 //! A coast has no settling acceleration, so no tank has a gravity-dominated model
 //! ([`OutsideModel::NoAcceleration`], TM 33-306 §II.B: the model assumes the liquid is held at the bottom by the
 //! thrust). Its rows state where the coast begins and ends, with the vehicle's and tanks' unchanged masses; they are
 //! not sampled at the output step, because a cruise of months would otherwise be millions of rows of nothing.
 
-use serde::Serialize;
-
 use crate::capillary::{OutsideModel, check_gravity_dominated};
 use crate::regime::bond_number;
 
 use super::MissionError;
 use super::config::{EquivalentCylinder, Mission};
-use super::fly::{ManeuverSummary, RowStatus, TankSummary, TimelineRow};
+use super::timeline::{ManeuverSummary, RowStatus, TankSummary, TimelineRow, intervals};
 use super::true_shape::TrueShape;
-
-/// A run of consecutive rows of one tank in one maneuver outside the model for the same kind of reason.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct OutsideInterval {
-    /// From ignition (or the coast's start), s.
-    pub from_t_s: f64,
-    pub to_t_s: f64,
-    /// `"coast"`, `"low_bond"` or `"dry"` ([`OutsideModel::tag`]).
-    pub tag: &'static str,
-    /// The reason at the interval's first row ([`OutsideModel::reason`]).
-    pub reason: String,
-}
-
-/// The outside-model intervals of one tank's rows in one maneuver, in time order.
-pub fn intervals<'a>(rows: impl Iterator<Item = &'a TimelineRow>) -> Vec<OutsideInterval> {
-    let mut out: Vec<OutsideInterval> = Vec::new();
-    let mut open = false;
-    for row in rows {
-        match row.outside() {
-            Some(why) => match out.last_mut() {
-                Some(last) if open && last.tag == why.tag() => last.to_t_s = row.t_s,
-                _ => {
-                    out.push(OutsideInterval {
-                        from_t_s: row.t_s,
-                        to_t_s: row.t_s,
-                        tag: why.tag(),
-                        reason: why.reason(),
-                    });
-                    open = true;
-                }
-            },
-            None => open = false,
-        }
-    }
-    out
-}
 
 /// A coast to be flown: the vehicle's state at its start.
 pub(super) struct Coasting<'a> {

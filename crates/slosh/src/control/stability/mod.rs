@@ -1,0 +1,236 @@
+//! Closed-loop stability at one frozen time ([`analyse`]) and over a flown mission ([`sweep`]).
+//!
+//! Per output time:
+//! - closed-loop poles: the eigenvalues of A + BK (Francis QR via nalgebra's real Schur form, iterations capped);
+//! - each slosh mode's closed-loop damping: every closed-loop pole is given the slosh coordinate that holds the largest
+//!   share of its energy m_i(|u̇_i|² + ω_i²|u_i|²) (against the rigid I|θ̇|²), one pole per coordinate, largest
+//!   shares first, among the n oscillatory poles with the largest slosh share in all; ζ = −Re λ/|λ|. The eigenvectors come from inverse iteration on the computed eigenvalue. Two
+//!   identical tanks at the same height have one in-phase mode that the loop moves and one out-of-phase mode it
+//!   cannot (its damping stays the passive ζ); which tank's name each gets is arbitrary, the pair of values is not;
+//! - gain and phase margins with the loop broken at the actuator input: L(jω) = Π(jω − μ_i)/Π(jω − λ_i) − 1 by the
+//!   return-difference identity (μ closed-loop, λ open-loop eigenvalues; the open loop's are those of the core of
+//!   [`super::plant`] and exact zeros for θ and ∫θ, so the integrators' Jordan block never meets the QR iteration). A
+//!   logarithmic grid from 0.01× the smallest to 100× the largest pole magnitude, plus points within a few
+//!   |Re λ| of every lightly damped pole, brackets every crossover; each is refined by the Illinois method on ln ω.
+//!   Gain crossovers (|L| = 1) give phase margins 180° + arg L, in (−180°, 180°]; phase crossovers (L real and
+//!   negative) give gain margins −20 log₁₀|L| dB (negative where the loop tolerates a gain reduction only). The
+//!   smallest margins are those closest to 0.
+//!
+//! Here: the types and one frozen time ([`analyse`]); [`sweep`] (the mission), `slosh_poles` (which pole is whose),
+//! `margins` (the crossovers).
+//!
+//! The sweep flies the mission, builds the pitch plane at every output time and analyses the points on all cores;
+//! one point allocates its matrices once, and the frequency loop allocates nothing.
+
+use nalgebra::DMatrix;
+use nalgebra::linalg::Schur;
+use num_complex::Complex64;
+use serde::Serialize;
+
+use crate::mission::{FlyOptions, Timeline};
+
+use super::ControlError;
+use super::config::Autopilot;
+use super::plant::LoopModel;
+use super::vehicle::PitchPlane;
+
+mod margins;
+mod slosh_poles;
+mod sweep;
+
+pub use margins::loop_response;
+pub use sweep::{sweep, sweep_flown};
+
+/// How to sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StabilityOptions {
+    /// The flight: modes per tank and output step. One mode per tank by default (the higher modes' masses are a few
+    /// per cent of the first's).
+    pub fly: FlyOptions,
+    /// Points per decade of the margin search's base grid.
+    pub points_per_decade: usize,
+}
+
+impl Default for StabilityOptions {
+    fn default() -> Self {
+        StabilityOptions {
+            fly: FlyOptions {
+                n_modes: 1,
+                step_s: 1.0,
+            },
+            points_per_decade: 20,
+        }
+    }
+}
+
+/// A complex pole, 1/s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Pole {
+    pub re: f64,
+    pub im: f64,
+}
+
+impl Pole {
+    fn of(z: Complex64) -> Pole {
+        Pole { re: z.re, im: z.im }
+    }
+
+    /// |λ|, rad/s.
+    pub fn magnitude(&self) -> f64 {
+        self.re.hypot(self.im)
+    }
+
+    /// ζ = −Re λ / |λ| (1 for a pole at 0).
+    pub fn damping_ratio(&self) -> f64 {
+        let m = self.magnitude();
+        if m > 0.0 { -self.re / m } else { 1.0 }
+    }
+}
+
+/// One crossover of the loop: where, and the margin there (degrees of phase at a gain crossover, dB of gain at a
+/// phase crossover).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Crossover {
+    pub omega_rad_s: f64,
+    pub margin: f64,
+}
+
+/// The closed-loop pole of one slosh coordinate.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SloshPole {
+    /// Index into [`Mission::tanks`].
+    pub tank: usize,
+    /// Mode n of that tank.
+    pub n: usize,
+    /// ω_n of the tank's model, rad/s.
+    pub model_omega_rad_s: f64,
+    pub pole: Pole,
+    /// |λ|, rad/s.
+    pub omega_rad_s: f64,
+    pub damping_ratio: f64,
+    /// The coordinate's share of the pole's energy, 0–1.
+    pub participation: f64,
+}
+
+/// The closed loop at one frozen time.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Analysis {
+    pub n_states: usize,
+    /// Closed-loop poles, ordered by imaginary part magnitude then real part.
+    pub poles: Vec<Pole>,
+    /// Open-loop poles (loop broken at the actuator input).
+    pub open_loop_poles: Vec<Pole>,
+    /// The largest real part of a closed-loop pole, 1/s.
+    pub max_real_part_1_s: f64,
+    /// No closed-loop pole has a real part above 1e-9 (1 + |λ|max).
+    pub stable: bool,
+    pub slosh: Vec<SloshPole>,
+    /// Phase margins, degrees.
+    pub gain_crossovers: Vec<Crossover>,
+    /// Gain margins, dB.
+    pub phase_crossovers: Vec<Crossover>,
+    pub min_phase_margin_deg: Option<Crossover>,
+    pub min_gain_margin_db: Option<Crossover>,
+}
+
+/// One output time of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityPoint {
+    /// Index into [`Mission::maneuvers`].
+    pub maneuver: usize,
+    pub t_s: f64,
+    pub mission_time_s: f64,
+    pub plane: PitchPlane,
+    #[serde(flatten)]
+    pub analysis: Analysis,
+    /// Some slosh mode's closed-loop ζ is below the threshold.
+    pub low_slosh_damping: bool,
+}
+
+/// A whole mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StabilitySweep {
+    pub timeline: Timeline,
+    pub autopilot: Autopilot,
+    pub points: Vec<StabilityPoint>,
+    /// Output times outside the model (coasts, Bo <= 10), not analysed.
+    pub skipped: Vec<SkippedTime>,
+}
+
+/// An output time with no frozen-time model: a coast, or a tank outside the gravity-dominated model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SkippedTime {
+    /// Index into [`Mission::maneuvers`].
+    pub maneuver: usize,
+    pub t_s: f64,
+    pub mission_time_s: f64,
+    /// Why, in one line (the timeline's `reason`).
+    pub reason: String,
+}
+
+fn eigenvalues(m: DMatrix<f64>, context: &str) -> Result<Vec<Complex64>, ControlError> {
+    let n = m.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let schur =
+        Schur::try_new(m, f64::EPSILON, 1000 * n.max(10)).ok_or_else(|| ControlError::Eigen {
+            context: context.to_string(),
+        })?;
+    Ok(schur.complex_eigenvalues().iter().copied().collect())
+}
+
+/// Poles, slosh damping and margins of `plane` under `autopilot`; `points_per_decade` sets the margin grid.
+pub fn analyse(
+    plane: &PitchPlane,
+    autopilot: &Autopilot,
+    points_per_decade: usize,
+) -> Result<Analysis, ControlError> {
+    let model = LoopModel::new(plane, autopilot)?;
+    let a_closed = model.a_closed();
+    let mut closed = eigenvalues(a_closed.clone(), "closed loop")?;
+    let core = model
+        .a_open
+        .view((0, 0), (model.n_core, model.n_core))
+        .into_owned();
+    let mut open = eigenvalues(core, "open loop")?;
+    open.extend(std::iter::repeat_n(
+        Complex64::new(0.0, 0.0),
+        model.open_loop_integrators(),
+    ));
+    let order = |p: &Complex64, q: &Complex64| {
+        p.im.abs()
+            .total_cmp(&q.im.abs())
+            .then(p.re.total_cmp(&q.re))
+            .then(p.im.total_cmp(&q.im))
+    };
+    closed.sort_by(order);
+    open.sort_by(order);
+
+    let scale = closed.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let max_real_part_1_s = closed
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let stable = max_real_part_1_s <= 1e-9 * (1.0 + scale);
+    let slosh = slosh_poles::slosh_poles(plane, &model, &a_closed, &closed);
+    let (gain_crossovers, phase_crossovers) =
+        margins::crossovers(&closed, &open, points_per_decade.max(2));
+    let smallest = |list: &[Crossover]| {
+        list.iter()
+            .copied()
+            .min_by(|a, b| a.margin.abs().total_cmp(&b.margin.abs()))
+    };
+    Ok(Analysis {
+        n_states: model.states.len(),
+        poles: closed.iter().copied().map(Pole::of).collect(),
+        open_loop_poles: open.iter().copied().map(Pole::of).collect(),
+        max_real_part_1_s,
+        stable,
+        slosh,
+        min_phase_margin_deg: smallest(&gain_crossovers),
+        min_gain_margin_db: smallest(&phase_crossovers),
+        gain_crossovers,
+        phase_crossovers,
+    })
+}
