@@ -64,7 +64,8 @@ pub struct StabilityArgs {
     /// A built-in mission (see `slosh presets`); voyager-1973 when no mission file is given.
     #[arg(long)]
     pub preset: Option<String>,
-    /// Output directory; replaced as a whole when the analysis succeeds, untouched when it fails.
+    /// Output directory, owned by slosh: replaced whole when the analysis succeeds (files added to it are deleted),
+    /// untouched when it fails. An existing directory that slosh did not write, unless empty, is refused.
     #[arg(long, default_value = "slosh-stability")]
     pub out: std::path::PathBuf,
     /// Number of lateral slosh modes per tank in the vehicle model (3, as `slosh fly`, so both give the same margins).
@@ -195,7 +196,8 @@ pub struct FlyArgs {
     /// A built-in mission (see `slosh presets`); voyager-1973 when no mission file is given.
     #[arg(long)]
     pub preset: Option<String>,
-    /// Output directory; replaced as a whole when the flight succeeds, untouched when it fails.
+    /// Output directory, owned by slosh: replaced whole when the flight succeeds (files added to it are deleted),
+    /// untouched when it fails. An existing directory that slosh did not write, unless empty, is refused.
     #[arg(long, default_value = "slosh-out")]
     pub out: std::path::PathBuf,
     /// Number of lateral slosh modes N per tank.

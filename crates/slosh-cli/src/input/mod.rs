@@ -76,8 +76,15 @@ impl From<crate::plot::PlotError> for CliError {
 }
 
 impl From<crate::output::OutputError> for CliError {
+    /// An output path slosh may not replace is a usage error (exit 2, `--out 'PATH': why`); the rest are failures
+    /// of the file system (exit 1).
     fn from(error: crate::output::OutputError) -> Self {
-        CliError::Files(error)
+        match error {
+            crate::output::OutputError::Refused { path, problem } => {
+                CliError::input("--out", path.display(), problem)
+            }
+            other => CliError::Files(other),
+        }
     }
 }
 

@@ -10,16 +10,15 @@ use serde::Serialize;
 use crate::input::CliError;
 use crate::output::Staged;
 
-/// Runs `fill` on a fresh staging directory and, if it succeeds, moves its files into `out`
-/// ([`crate::output::Staged`]: a new `out` appears whole; in an existing one each file is replaced by a rename and
-/// files this run did not write are left alone).
+/// Runs `fill` on a fresh staging directory and, if it succeeds, puts it in place of `out` whole
+/// ([`crate::output::Staged`]).
 pub fn write_dir(
     out: &Path,
     fill: impl FnOnce(&Path) -> std::io::Result<()>,
 ) -> Result<(), CliError> {
-    let staged = Staged::begin(out).map_err(CliError::Files)?;
+    let staged = Staged::begin(out)?;
     fill(staged.dir()).map_err(CliError::Output)?;
-    staged.commit().map_err(CliError::Files)?;
+    staged.commit()?;
     Ok(())
 }
 

@@ -67,6 +67,7 @@ fn default_run_flies_voyager_1973_into_slosh_out() {
     assert_eq!(
         entries(&dir.join("slosh-out")),
         [
+            ".slosh-output",
             "plots",
             "report.html",
             "summary.json",
@@ -376,18 +377,22 @@ fn bad_mission_files_exit_2_with_file_line_column_and_leave_nothing() {
 #[test]
 fn outputs_are_replaced_whole_or_not_at_all() {
     let dir = scratch("replace");
-    std::fs::create_dir(dir.join("res")).unwrap();
-    std::fs::write(dir.join("res/old.txt"), "previous run").unwrap();
+    std::fs::write(dir.join("good.toml"), MISSION).unwrap();
+    assert_eq!(
+        slosh_in(&dir, &["fly", "good.toml", "--out", "res"])
+            .status
+            .code(),
+        Some(0)
+    );
+    std::fs::write(dir.join("res/old.txt"), "added to the previous run").unwrap();
     std::fs::write(dir.join("bad.toml"), MISSION.replacen("4000N", "4000", 1)).unwrap();
     let out = slosh_in(&dir, &["fly", "bad.toml", "--out", "res"]);
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(
-        entries(&dir.join("res")),
-        ["old.txt"],
+    assert!(
+        dir.join("res/old.txt").exists(),
         "a failed run must not touch the previous output"
     );
 
-    std::fs::write(dir.join("good.toml"), MISSION).unwrap();
     let out = slosh_in(&dir, &["fly", "good.toml", "--out", "res"]);
     assert_eq!(
         out.status.code(),
@@ -395,11 +400,11 @@ fn outputs_are_replaced_whole_or_not_at_all() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // The run's files replace their namesakes; a file it did not write is left alone (so `--out .` is safe).
+    // The output directory is replaced whole: a file the run did not write goes with the previous run.
     assert_eq!(
         entries(&dir.join("res")),
         [
-            "old.txt",
+            ".slosh-output",
             "plots",
             "report.html",
             "summary.json",

@@ -8,6 +8,7 @@ mod compare;
 mod docs;
 mod export;
 mod fly;
+mod outdir;
 mod pitch;
 mod report_browser;
 mod shape;

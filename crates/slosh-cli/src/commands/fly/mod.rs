@@ -31,6 +31,8 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
         args.preset.as_deref(),
         Some(DEFAULT_PRESET),
     )?;
+    // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
+    let staged = Staged::begin(&args.out)?;
     // The flight is one library call; the bar counts it as one item and each written file after it (the figures
     // take most of the time), so the library needs no callback.
     let mut progress = Progress::new(0);
@@ -54,7 +56,7 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
         None => Flight::Open(timeline),
     };
     let figures = write_outputs(
-        &args.out,
+        staged,
         &mission,
         flight.timeline(),
         flight.closed_loop(),
@@ -128,10 +130,10 @@ impl Flight {
     }
 }
 
-/// Writes every file into a temporary sibling of `out`, then puts it in place, so a failure leaves either the
-/// previous `out` or nothing, never a partial one.
+/// Writes every file into the staging directory, then puts it in place of the output directory whole, so a failure
+/// leaves either the previous output or nothing, never a partial one.
 fn write_outputs(
-    out: &Path,
+    staged: Staged,
     mission: &Mission,
     timeline: &Timeline,
     closed_loop: Option<&ClosedLoop>,
@@ -150,7 +152,6 @@ fn write_outputs(
     // flight, data files, figures, report
     progress.set_total(2 + figures.len() + loop_figures.len() + 1);
     progress.at(1, "timeline.csv, timeline.json, summary.json");
-    let staged = Staged::begin(out)?;
     write_data(staged.dir(), mission, timeline, timeline_json)?;
     for (f, figure) in figures.iter().enumerate() {
         progress.at(2 + f, &format!("plots/{}", figure.stem));

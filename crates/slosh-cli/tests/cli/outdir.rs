@@ -1,0 +1,210 @@
+//! The output directory is one run's whole output whatever instant a run is killed at, the next run repairs what a
+//! killed one left, and a directory slosh did not write is never replaced.
+
+use super::common::*;
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::process::Command;
+
+/// Every file under `dir` (relative path, contents), the marker included.
+fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fn walk(root: &Path, dir: &Path, into: &mut BTreeMap<String, Vec<u8>>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(root, &path, into);
+            } else {
+                let name = path
+                    .strip_prefix(root)
+                    .unwrap()
+                    .to_string_lossy()
+                    .into_owned();
+                into.insert(name, std::fs::read(&path).unwrap());
+            }
+        }
+    }
+    let mut files = BTreeMap::new();
+    walk(dir, dir, &mut files);
+    files
+}
+
+fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+const TWO_BURNS: &str = r#"[mission]
+name = "small"
+
+[[vehicle.mass_item]]
+name = "bus"
+mass = "1000kg"
+
+[[tank]]
+name = "fuel"
+role = "fuel"
+fluid = "a50"
+shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
+load_mass = "500kg"
+
+[[tank]]
+name = "ox"
+role = "oxidizer"
+fluid = "n2o4"
+shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
+load_mass = "800kg"
+
+[[engine]]
+name = "main"
+thrust = "4000N"
+isp = "300s"
+mixture_ratio = 1.6
+
+[[maneuver]]
+name = "first"
+engine = "main"
+end = { delta_v = "50m/s" }
+
+[[maneuver]]
+name = "second"
+engine = "main"
+end = { delta_v = "50m/s" }
+"#;
+
+/// The old run: two burns, with timeline.json. The new run: one burn, without it (so a mix would show an old plot
+/// or an old timeline.json beside new files).
+fn old_args() -> Vec<&'static str> {
+    vec!["fly", "two.toml", "--out", "res", "--step", "5s"]
+}
+
+fn new_args() -> Vec<&'static str> {
+    vec![
+        "fly",
+        "one.toml",
+        "--out",
+        "res",
+        "--step",
+        "5s",
+        "--no-timeline-json",
+    ]
+}
+
+fn setup(dir: &Path) {
+    std::fs::write(dir.join("two.toml"), TWO_BURNS).unwrap();
+    let one = TWO_BURNS
+        .split("[[maneuver]]\nname = \"second\"")
+        .next()
+        .unwrap();
+    std::fs::write(dir.join("one.toml"), one).unwrap();
+}
+
+fn run(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> std::process::Output {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_slosh"));
+    command.args(args).current_dir(dir);
+    for (key, value) in env {
+        command.env(key, value);
+    }
+    command.output().expect("run slosh")
+}
+
+#[test]
+fn a_run_killed_at_any_step_of_the_commit_leaves_one_whole_run_and_the_next_run_repairs_it() {
+    // The two outputs, each written on its own.
+    let reference = scratch("outdir-reference");
+    setup(&reference);
+    assert_eq!(run(&reference, &old_args(), &[]).status.code(), Some(0));
+    let old = snapshot(&reference.join("res"));
+    assert_eq!(run(&reference, &new_args(), &[]).status.code(), Some(0));
+    let new = snapshot(&reference.join("res"));
+    assert!(old.keys().any(|k| k.contains("second")) && old.contains_key("timeline.json"));
+    assert!(!new.keys().any(|k| k.contains("second")) && !new.contains_key("timeline.json"));
+    assert!(new.contains_key(".slosh-output"));
+    assert_eq!(names(&reference), ["one.toml", "res", "two.toml"]);
+
+    for exchange in [true, false] {
+        for step in 0..=4 {
+            if exchange && step == 3 {
+                continue; // the exchange has no third step
+            }
+            let dir = scratch(&format!("outdir-kill-{exchange}-{step}"));
+            setup(&dir);
+            assert_eq!(run(&dir, &old_args(), &[]).status.code(), Some(0));
+            let step_text = step.to_string();
+            let mut env = vec![("SLOSH_ABORT_AFTER_COMMIT_STEP", step_text.as_str())];
+            if !exchange {
+                env.push(("SLOSH_NO_EXCHANGE", "1"));
+            }
+            let killed = run(&dir, &new_args(), &env);
+            let case = format!("exchange {exchange}, killed after step {step}");
+            assert_eq!(killed.status.code(), None, "{case}: the run must be killed");
+            // Wholly old or wholly new; only between the fallback's two renames is it missing, with the new run
+            // complete beside it.
+            let out = dir.join("res");
+            if out.exists() {
+                let seen = snapshot(&out);
+                assert!(seen == old || seen == new, "{case}: a mix of two runs");
+            } else {
+                assert!(!exchange && step == 2, "{case}: no output directory");
+                assert_eq!(snapshot(&dir.join(".res.slosh-new")), new, "{case}");
+            }
+            // The next run (here the old one again) repairs and replaces; nothing is left beside it.
+            let next = run(&dir, &old_args(), &[]);
+            assert_eq!(next.status.code(), Some(0), "{case}: {next:?}");
+            assert_eq!(snapshot(&out), old, "{case}");
+            assert_eq!(names(&dir), ["one.toml", "res", "two.toml"], "{case}");
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+    }
+    let _ = std::fs::remove_dir_all(&reference);
+}
+
+#[test]
+fn a_directory_slosh_did_not_write_is_refused_before_any_work() {
+    let dir = scratch("outdir-foreign");
+    setup(&dir);
+    std::fs::create_dir(dir.join("mine")).unwrap();
+    std::fs::write(dir.join("mine/notes.txt"), "mine").unwrap();
+    let out = slosh_in(&dir, &["fly", "two.toml", "--out", "mine"]);
+    refused(&out, &["--out", "mine", "slosh did not write"]);
+    assert_eq!(names(&dir.join("mine")), ["notes.txt"]);
+    // The current directory, however it is named.
+    for here in [".", "./", "../outdir-foreign-here"] {
+        let out = slosh_in(&dir, &["fly", "two.toml", "--out", here]);
+        if here.starts_with("..") {
+            // Not the current directory: a new sibling, written normally.
+            assert_eq!(out.status.code(), Some(0), "{here}");
+            continue;
+        }
+        refused(&out, &["--out", "current directory"]);
+    }
+    assert_eq!(names(&dir), ["mine", "one.toml", "two.toml"]);
+    // A file where the directory should be.
+    std::fs::write(dir.join("file"), "").unwrap();
+    refused(
+        &slosh_in(&dir, &["fly", "two.toml", "--out", "file"]),
+        &["--out", "file", "not a directory"],
+    );
+    // An empty directory is taken; files added to a slosh output directory go with the next run.
+    std::fs::create_dir(dir.join("empty")).unwrap();
+    assert_eq!(
+        slosh_in(&dir, &["fly", "two.toml", "--out", "empty"])
+            .status
+            .code(),
+        Some(0)
+    );
+    std::fs::write(dir.join("empty/added.txt"), "added").unwrap();
+    assert_eq!(
+        slosh_in(&dir, &["fly", "one.toml", "--out", "empty"])
+            .status
+            .code(),
+        Some(0)
+    );
+    assert!(!dir.join("empty/added.txt").exists());
+    let _ = std::fs::remove_dir_all(dir.parent().unwrap().join("outdir-foreign-here"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
