@@ -213,6 +213,14 @@ pub struct FlyArgs {
     /// timeline.csv holds the same numbers.
     #[arg(long)]
     pub no_timeline_json: bool,
+    /// Step of the report's closed-loop section (a mission with an [autopilot]), with a unit: the loop is analysed
+    /// at every burn's start, then about every this long (a whole number of output steps, at least one), and at its
+    /// end. About 1 ms of work per point; the tables keep --step.
+    #[arg(long, default_value = "1s", allow_hyphen_values = true)]
+    pub stability_step: String,
+    /// Leave the closed-loop section out of the report, even for a mission with an [autopilot].
+    #[arg(long)]
+    pub no_stability: bool,
 }
 
 /// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`

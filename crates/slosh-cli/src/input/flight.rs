@@ -40,6 +40,41 @@ pub fn fly_options(step_text: &str, n_modes: usize) -> Result<FlyOptions, CliErr
     })
 }
 
+/// The most memory a flight's tables may take (every row holds a whole model): a 1 ms step of voyager-1973
+/// (3.1 million rows) fits, a 0.1 ms step is refused before any work.
+pub const MAX_TABLE_BYTES: f64 = 2e9;
+
+/// Memory one row takes in the flight's tables, bytes: the row and its modes.
+pub fn bytes_per_row(n_modes: usize) -> f64 {
+    (std::mem::size_of::<slosh::mission::TimelineRow>()
+        + n_modes * std::mem::size_of::<slosh::SloshMode>()) as f64
+}
+
+/// Refuses, before flying, a `--step` whose tables would not fit in [`MAX_TABLE_BYTES`], naming the size.
+pub fn check_table_size(
+    mission: &Mission,
+    options: &FlyOptions,
+    step_text: &str,
+) -> Result<(), CliError> {
+    let rows = slosh::mission::planned_rows(mission, options).map_err(|error| match error {
+        MissionError::Option { problem, .. } => CliError::input("--step", step_text, problem),
+        other => CliError::Mission(other),
+    })?;
+    let bytes = rows as f64 * bytes_per_row(options.n_modes);
+    if bytes > MAX_TABLE_BYTES {
+        return Err(CliError::input(
+            "--step",
+            step_text,
+            format!(
+                "the flight would hold {rows} rows, about {:.1} GB in memory; at most {:.0} GB: use a coarser step",
+                bytes / 1e9,
+                MAX_TABLE_BYTES / 1e9
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Flies `mission`; an option the flyer refuses is blamed on `--step` or `--modes` as the user wrote it.
 pub fn fly_mission(
     mission: &Mission,

@@ -1,5 +1,8 @@
 //! A one-line progress bar on stderr, drawn only when stderr is a terminal, so logs, pipes and tests see nothing
 //! extra. Hand-written: a counter and a carriage return do not justify a dependency.
+//!
+//! Work goes in phases (the flight, the closed loop, the files), each with its own count; once a phase has run for a
+//! second the bar adds the time left in it, extrapolated from its rate so far.
 
 use std::io::{IsTerminal, Write};
 use std::time::{Duration, Instant};
@@ -14,7 +17,8 @@ pub struct Progress {
     done: usize,
     enabled: bool,
     drawn: Option<Instant>,
-    started: Instant,
+    /// When the current phase began, for its time left.
+    phase_began: Instant,
 }
 
 impl Progress {
@@ -24,8 +28,15 @@ impl Progress {
             done: 0,
             enabled: std::io::stderr().is_terminal(),
             drawn: None,
-            started: Instant::now(),
+            phase_began: Instant::now(),
         }
+    }
+
+    /// Starts a phase of `total` items.
+    pub fn phase(&mut self, total: usize) {
+        self.total = total.max(1);
+        self.done = 0;
+        self.phase_began = Instant::now();
     }
 
     /// Marks `what` as the item now being worked on, `done` items finished before it.
@@ -43,17 +54,17 @@ impl Progress {
             " ".repeat(WIDTH - filled),
             self.done,
             self.total,
-            self.eta()
+            self.time_left()
         );
     }
 
-    /// ", about N s left" at the rate so far, once something is done.
-    fn eta(&self) -> String {
-        if self.done == 0 || self.done >= self.total {
+    /// ", about N s left" once the phase has run a second and done something.
+    fn time_left(&self) -> String {
+        let elapsed = self.phase_began.elapsed().as_secs_f64();
+        if elapsed < 1.0 || self.done == 0 {
             return String::new();
         }
-        let per_item = self.started.elapsed().as_secs_f64() / self.done as f64;
-        let left = per_item * (self.total - self.done) as f64;
+        let left = elapsed * (self.total - self.done) as f64 / self.done as f64;
         format!(", about {left:.0} s left")
     }
 

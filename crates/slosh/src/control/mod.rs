@@ -69,8 +69,8 @@ pub mod vehicle;
 pub use config::{Autopilot, DEFAULT_DAMPING_THRESHOLD, DEFAULT_SLOSH_DAMPING_RATIO};
 pub use plant::{LoopModel, StateKind};
 pub use stability::{
-    Analysis, Crossover, Pole, SkippedTime, SloshPole, StabilityOptions, StabilityPoint,
-    StabilitySweep, analyse, sweep, sweep_flown,
+    Analysis, Crossover, Pole, Sampling, SkippedTime, SloshPole, StabilityOptions, StabilityPoint,
+    StabilitySweep, analyse, sweep, sweep_flown, sweep_flown_sampled,
 };
 pub use vehicle::{ItemGeometry, PitchPlane, SloshCoordinate, VehicleGeometry};
 

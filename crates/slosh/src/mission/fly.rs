@@ -172,3 +172,61 @@ pub fn fly(mission: &Mission, options: &FlyOptions) -> Result<Timeline, MissionE
     }
     Ok(timeline)
 }
+
+/// The number of rows [`fly`] would produce for `mission` at `options` (every tank at every output time), from the
+/// end times alone: a caller can refuse a step whose tables would not fit in memory before flying. Errors as
+/// [`fly`] would for an end condition that cannot be met.
+pub fn planned_rows(mission: &Mission, options: &FlyOptions) -> Result<usize, MissionError> {
+    let step = options.step_s;
+    if !(step.is_finite() && step > 0.0) {
+        return Err(MissionError::Option {
+            option: "step_s",
+            problem: format!("{step} must be a positive time"),
+        });
+    }
+    let modes = CylinderModes::new(1).map_err(|e| MissionError::Option {
+        option: "n_modes",
+        problem: e.problem.to_string(),
+    })?;
+    let cylinders: Vec<_> = mission
+        .tanks
+        .iter()
+        .map(|t| t.shape.equivalent_cylinder())
+        .collect();
+    // The end times need no model, so no true-shape table is built.
+    let shapes: Vec<_> = mission.tanks.iter().map(|_| None).collect();
+    let flyer = Flyer {
+        mission,
+        xi_1: modes.xi()[0],
+        modes: &modes,
+        cylinders: &cylinders,
+        shapes: &shapes,
+        step_s: step,
+    };
+    let mut vehicle = Vehicle {
+        liquid_kg: mission.tanks.iter().map(|t| t.load_kg).collect(),
+        attached: vec![true; mission.mass_items.len()],
+        mission_time_s: 0.0,
+    };
+    let mut times = 0f64;
+    for (k, maneuver) in mission.maneuvers.iter().enumerate() {
+        vehicle.jettison(&maneuver.jettison_before);
+        let m0 = vehicle.mass_kg(mission);
+        times += match &maneuver.kind {
+            ManeuverKind::Coast(_) => 2.0,
+            ManeuverKind::Burn(burn) => {
+                let burning = Burning::new(&flyer, k, burn, m0, &vehicle.liquid_kg, 0.0)?;
+                burning.drain(&mut vehicle.liquid_kg);
+                // t = 0, step, … below the end, then the end.
+                (burning.t_end_s / step - 1e-9).ceil().max(1.0) + 1.0
+            }
+        };
+        vehicle.jettison(&maneuver.jettison_after);
+    }
+    let rows = times * mission.tanks.len() as f64;
+    Ok(if rows < usize::MAX as f64 {
+        rows as usize
+    } else {
+        usize::MAX
+    })
+}

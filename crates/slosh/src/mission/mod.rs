@@ -35,7 +35,7 @@ pub use config::{
     Burn, Coast, EndCondition, Engine, EquivalentCylinder, Location, Maneuver, ManeuverKind,
     MassItem, Mission, Role, Tank, TankShape,
 };
-pub use fly::fly;
+pub use fly::{fly, planned_rows};
 pub use timeline::{
     FlyOptions, ManeuverSummary, Omega1Extremes, OutsideInterval, RowStatus, TankSummary, Timeline,
     TimelineRow,

@@ -7,14 +7,20 @@ use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-use slosh::control::StabilitySweep;
+use slosh::control::{
+    Autopilot, ControlError, Sampling, StabilityOptions, StabilitySweep, VehicleGeometry,
+    sweep_flown_sampled,
+};
 use slosh::mission::output::{SummaryRecord, TimelineRecord, write_timeline_csv};
-use slosh::mission::{Mission, Timeline, presets};
+use slosh::mission::{Mission, MissionError, Timeline, presets};
+use slosh::units::Dimension;
 
 use crate::args::FlyArgs;
 use crate::commands::stability;
-use crate::input::CliError;
-use crate::input::flight::{fly_mission, fly_options, load_autopilot, load_mission};
+use crate::input::flight::{
+    check_table_size, fly_mission, fly_options, load_autopilot, load_mission,
+};
+use crate::input::{CliError, positive};
 use crate::output::Staged;
 use crate::output::display_units::UnitSystem;
 use crate::output::outdir;
@@ -25,12 +31,14 @@ const DEFAULT_PRESET: &str = "voyager-1973";
 
 pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     let options = fly_options(&args.step, args.modes)?;
+    let stability_step_s = positive("--stability-step", &args.stability_step, Dimension::Time)?;
     let units = UnitSystem::parse(&args.units)?;
     let mission = load_mission(
         args.mission.as_deref(),
         args.preset.as_deref(),
         Some(DEFAULT_PRESET),
     )?;
+    check_table_size(&mission, &options, &args.step)?;
     // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
     let staged = Staged::begin(&args.out)?;
     // The flight is one library call; the bar counts it as one item and each written file after it (the figures
@@ -47,13 +55,23 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
         &mission,
     )?;
     let flight = match autopilot {
-        Some(autopilot) => {
-            progress.at(0, "closed loop");
-            let result = stability::analyse_flown(&mission, &autopilot, timeline, &args.step)?;
+        Some(autopilot) if !args.no_stability => {
+            // A whole number of output steps, at least one, so every analysed time is a row of the tables.
+            let stride = (stability_step_s / options.step_s).round().max(1.0);
+            let stride = if stride < usize::MAX as f64 {
+                stride as usize
+            } else {
+                usize::MAX
+            };
+            let result = closed_loop(&mission, &autopilot, timeline, stride, &mut progress)?;
             let summaries = stability::summaries(&mission, &result);
-            Flight::ClosedLoop(ClosedLoop { result, summaries })
+            Flight::ClosedLoop(ClosedLoop {
+                result,
+                summaries,
+                stride,
+            })
         }
-        None => Flight::Open(timeline),
+        _ => Flight::Open(timeline),
     };
     let figures = write_outputs(
         staged,
@@ -77,6 +95,46 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
         print_closed_loop(&mut std::io::stdout().lock(), closed_loop)?;
     }
     Ok(())
+}
+
+/// The closed loop at every `stride`-th output time of each burn (and its last), moving the bar as it goes.
+fn closed_loop(
+    mission: &Mission,
+    autopilot: &Autopilot,
+    timeline: Timeline,
+    stride: usize,
+    progress: &mut Progress,
+) -> Result<StabilitySweep, CliError> {
+    let geometry = VehicleGeometry::from_mission(mission).map_err(CliError::Mission)?;
+    let points_per_decade = StabilityOptions::default().points_per_decade;
+    progress.phase(0);
+    progress.at(0, "closed loop");
+    let bar = std::sync::Mutex::new(progress);
+    let tick = |done: usize, total: usize| {
+        if let Ok(mut bar) = bar.lock() {
+            bar.set_total(total);
+            bar.at(done, "closed loop");
+        }
+    };
+    let sampling = Sampling {
+        stride,
+        progress: Some(&tick),
+    };
+    sweep_flown_sampled(
+        mission,
+        &geometry,
+        autopilot,
+        timeline,
+        points_per_decade,
+        &sampling,
+    )
+    .map_err(|error| match error {
+        ControlError::Mission(error) => CliError::Mission(error),
+        other => CliError::Mission(MissionError::File {
+            file: mission.source.clone(),
+            problem: other.to_string(),
+        }),
+    })
 }
 
 /// One line per burn from the closed-loop section of the report.
@@ -106,6 +164,24 @@ fn print_closed_loop(out: &mut impl Write, closed_loop: &ClosedLoop) -> std::io:
 struct ClosedLoop {
     result: StabilitySweep,
     summaries: Vec<stability::ManeuverStability>,
+    /// Output steps between analysed times.
+    stride: usize,
+}
+
+/// Where the report's closed-loop section comes from.
+fn closed_loop_note(step_s: f64, stride: usize) -> String {
+    let at = if stride == 1 {
+        "output step".to_string()
+    } else {
+        format!(
+            "output step taken every {stride} steps ({} s; --stability-step) and at each burn's end",
+            step_s * stride as f64
+        )
+    };
+    format!(
+        "From the mission's [autopilot] table, on the flight's modes and {at}; `slosh stability` writes the tables \
+         (stability.csv, poles.csv, stability.json)."
+    )
 }
 
 /// The flight, on its own or inside its closed-loop analysis (which took the timeline rather than flying again).
@@ -150,7 +226,7 @@ fn write_outputs(
         figures
     });
     // flight, data files, figures, report
-    progress.set_total(2 + figures.len() + loop_figures.len() + 1);
+    progress.phase(2 + figures.len() + loop_figures.len() + 1);
     progress.at(1, "timeline.csv, timeline.json, summary.json");
     write_data(staged.dir(), mission, timeline, timeline_json)?;
     for (f, figure) in figures.iter().enumerate() {
@@ -172,11 +248,9 @@ fn write_outputs(
     if let Some(closed_loop) = closed_loop {
         let mut section =
             stability::section(&closed_loop.result, &closed_loop.summaries, &loop_figures);
-        section.paragraphs.push(
-            "From the mission's [autopilot] table, on the flight's modes and output step; `slosh stability` writes \
-             the tables (stability.csv, poles.csv, stability.json)."
-                .into(),
-        );
+        section
+            .paragraphs
+            .push(closed_loop_note(timeline.step_s, closed_loop.stride));
         report.sections.push(section);
     }
     let html = report.to_html()?;

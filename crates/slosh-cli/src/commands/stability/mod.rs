@@ -10,9 +10,9 @@ use std::path::Path;
 use serde::Serialize;
 use slosh::control::{
     Autopilot, ControlError, StabilityOptions, StabilityPoint, StabilitySweep, VehicleGeometry,
-    sweep, sweep_flown,
+    sweep,
 };
-use slosh::mission::{FlyOptions, Mission, MissionError, Timeline};
+use slosh::mission::{FlyOptions, Mission, MissionError};
 
 use crate::args::StabilityArgs;
 use crate::input::CliError;
@@ -92,20 +92,6 @@ pub fn analyse_mission(
         ..StabilityOptions::default()
     };
     sweep(mission, &geometry, autopilot, &options).map_err(|e| control_error(mission, e, step_text))
-}
-
-/// The same for a flight already made (`slosh fly`'s, whose report carries this section when the mission has an
-/// `[autopilot]`): the mission is not flown twice.
-pub fn analyse_flown(
-    mission: &Mission,
-    autopilot: &Autopilot,
-    timeline: Timeline,
-    step_text: &str,
-) -> Result<StabilitySweep, CliError> {
-    let geometry = VehicleGeometry::from_mission(mission).map_err(CliError::Mission)?;
-    let points_per_decade = StabilityOptions::default().points_per_decade;
-    sweep_flown(mission, &geometry, autopilot, timeline, points_per_decade)
-        .map_err(|e| control_error(mission, e, step_text))
 }
 
 fn control_error(mission: &Mission, error: ControlError, step_text: &str) -> CliError {

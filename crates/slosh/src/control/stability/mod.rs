@@ -39,7 +39,7 @@ mod slosh_poles;
 mod sweep;
 
 pub use margins::loop_response;
-pub use sweep::{sweep, sweep_flown};
+pub use sweep::{Sampling, sweep, sweep_flown, sweep_flown_sampled};
 
 /// How to sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -39,11 +39,52 @@ pub fn sweep_flown(
     timeline: Timeline,
     points_per_decade: usize,
 ) -> Result<StabilitySweep, ControlError> {
+    let every_time = Sampling {
+        stride: 1,
+        progress: None,
+    };
+    sweep_flown_sampled(
+        mission,
+        geometry,
+        autopilot,
+        timeline,
+        points_per_decade,
+        &every_time,
+    )
+}
+
+/// Which output times a sweep analyses, and who hears how far it is.
+#[derive(Clone, Copy)]
+pub struct Sampling<'a> {
+    /// Every `stride`-th output time of each maneuver from its first, and always its last: 1 analyses them all.
+    /// A flight's output step is for its tables; the closed loop changes on the time scale of the mass, so a
+    /// coarser step for it loses little and costs proportionally less.
+    pub stride: usize,
+    /// Called with (times done, times in all) as the sweep goes, from any worker thread.
+    pub progress: Option<&'a (dyn Fn(usize, usize) + Sync)>,
+}
+
+/// [`sweep_flown`] at the output times `sampling` selects, reporting its progress.
+pub fn sweep_flown_sampled(
+    mission: &Mission,
+    geometry: &VehicleGeometry,
+    autopilot: &Autopilot,
+    timeline: Timeline,
+    points_per_decade: usize,
+    sampling: &Sampling,
+) -> Result<StabilitySweep, ControlError> {
     let n_tanks = mission.tanks.len();
     let attached: Vec<Vec<bool>> = (0..mission.maneuvers.len())
         .map(|k| attached_items(mission, k))
         .collect();
-    let times: Vec<&[TimelineRow]> = timeline.rows.chunks(n_tanks).collect();
+    let times = sampled_times(&timeline.rows, n_tanks, sampling.stride.max(1));
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let tick = || {
+        if let Some(progress) = sampling.progress {
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(n, times.len());
+        }
+    };
     let point = |rows: &[TimelineRow]| -> Result<Point, ControlError> {
         let first = &rows[0];
         // A coast, or a tank outside the gravity-dominated model (Bo <= 10), has no frozen-time model at this time;
@@ -97,7 +138,18 @@ pub fn sweep_flown(
     let results: Vec<Result<Vec<Point>, ControlError>> = std::thread::scope(|scope| {
         let handles: Vec<_> = times
             .chunks(per_thread)
-            .map(|chunk| scope.spawn(|| chunk.iter().map(|rows| point(rows)).collect()))
+            .map(|chunk| {
+                scope.spawn(|| {
+                    chunk
+                        .iter()
+                        .map(|rows| {
+                            let result = point(rows);
+                            tick();
+                            result
+                        })
+                        .collect()
+                })
+            })
             .collect();
         handles
             .into_iter()
@@ -120,4 +172,25 @@ pub fn sweep_flown(
         points,
         skipped,
     })
+}
+
+/// The output times (each the rows of every tank) that a sweep at `stride` analyses: per maneuver its first time,
+/// every `stride`-th after it, and its last.
+fn sampled_times(rows: &[TimelineRow], n_tanks: usize, stride: usize) -> Vec<&[TimelineRow]> {
+    let all: Vec<&[TimelineRow]> = rows.chunks(n_tanks).collect();
+    let mut times = Vec::with_capacity(all.len() / stride + 2);
+    let mut index_in_maneuver = 0;
+    for (i, time) in all.iter().enumerate() {
+        if i > 0 && all[i - 1][0].maneuver != time[0].maneuver {
+            index_in_maneuver = 0;
+        }
+        let last = all
+            .get(i + 1)
+            .is_none_or(|next| next[0].maneuver != time[0].maneuver);
+        if index_in_maneuver % stride == 0 || last {
+            times.push(*time);
+        }
+        index_in_maneuver += 1;
+    }
+    times
 }
