@@ -222,7 +222,7 @@ fn create_staging(target: &Target) -> Result<(PathBuf, Option<fs::File>), Output
             Ok(()) => {
                 let lock = fs::File::open(&staging)
                     .ok()
-                    .filter(|f| f.try_lock().is_ok());
+                    .filter(|f| try_lock(f) == Some(true));
                 return Ok((staging, lock));
             }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
@@ -239,8 +239,36 @@ fn create_staging(target: &Target) -> Result<(PathBuf, Option<fs::File>), Output
 /// not repair and swap at once. Where a directory cannot be locked, runs are not serialised.
 fn lock_parent(parent: &Path) -> Option<fs::File> {
     let file = fs::File::open(parent).ok()?;
-    file.lock().ok()?;
-    Some(file)
+    lock(&file).then_some(file)
+}
+
+/// Takes an exclusive advisory lock on `file` without waiting: `Some(true)` taken, `Some(false)` held by another
+/// open file, `None` where this platform or file system cannot lock it.
+#[cfg(target_os = "linux")]
+fn try_lock(file: &fs::File) -> Option<bool> {
+    use rustix::fs::{FlockOperation, flock};
+    match flock(file, FlockOperation::NonBlockingLockExclusive) {
+        Ok(()) => Some(true),
+        Err(e) if e == rustix::io::Errno::WOULDBLOCK => Some(false),
+        Err(_) => None,
+    }
+}
+
+/// Takes an exclusive advisory lock on `file`, waiting for it; `false` where it cannot be locked.
+#[cfg(target_os = "linux")]
+fn lock(file: &fs::File) -> bool {
+    use rustix::fs::{FlockOperation, flock};
+    flock(file, FlockOperation::LockExclusive).is_ok()
+}
+
+#[cfg(not(target_os = "linux"))]
+fn try_lock(_: &fs::File) -> Option<bool> {
+    None
+}
+
+#[cfg(not(target_os = "linux"))]
+fn lock(_: &fs::File) -> bool {
+    false
 }
 
 /// Steps 1–3 of the module documentation.
@@ -331,10 +359,9 @@ fn recover(target: &Target) -> Result<(), OutputError> {
 /// not changed for a day).
 fn ended(staging: &Path) -> bool {
     match fs::File::open(staging) {
-        Ok(file) => match file.try_lock() {
-            Ok(()) => true,
-            Err(fs::TryLockError::WouldBlock) => false,
-            Err(fs::TryLockError::Error(_)) => fs::metadata(staging)
+        Ok(file) => match try_lock(&file) {
+            Some(taken) => taken,
+            None => fs::metadata(staging)
                 .and_then(|m| m.modified())
                 .is_ok_and(|t| t.elapsed().is_ok_and(|age| age.as_secs() > 86_400)),
         },

@@ -153,4 +153,21 @@ mod tests {
                 .unwrap_or_else(|e| panic!("{}: {e}", preset.name));
         }
     }
+
+    #[test]
+    fn planned_rows_counts_the_rows_the_flight_makes() {
+        for preset in presets() {
+            let mission = preset.mission().unwrap();
+            for step_s in [1.0, 0.37, 7.0] {
+                let options = FlyOptions { n_modes: 1, step_s };
+                let flown = fly(&mission, &options).unwrap().rows.len();
+                assert_eq!(
+                    planned_rows(&mission, &options).unwrap(),
+                    flown,
+                    "{} at {step_s} s",
+                    preset.name
+                );
+            }
+        }
+    }
 }
