@@ -79,7 +79,8 @@ pub struct StabilityArgs {
     /// A built-in mission (see `slosh presets`); voyager-1973 when no mission file is given.
     #[arg(long)]
     pub preset: Option<String>,
-    /// Output directory; replaced as a whole when the analysis succeeds, untouched when it fails.
+    /// Output directory, owned by slosh: replaced whole when the analysis succeeds (files added to it are deleted),
+    /// untouched when it fails. An existing directory that slosh did not write, unless empty, is refused.
     #[arg(long, default_value = "slosh-stability")]
     pub out: std::path::PathBuf,
     /// Number of lateral slosh modes per tank in the vehicle model (3, as `slosh fly`, so both give the same margins),
@@ -265,7 +266,8 @@ pub struct FlyArgs {
     /// A built-in mission (see `slosh presets`); voyager-1973 when no mission file is given.
     #[arg(long)]
     pub preset: Option<String>,
-    /// Output directory; replaced as a whole when the flight succeeds, untouched when it fails.
+    /// Output directory, owned by slosh: replaced whole when the flight succeeds (files added to it are deleted),
+    /// untouched when it fails. An existing directory that slosh did not write, unless empty, is refused.
     #[arg(long, default_value = "slosh-out")]
     pub out: std::path::PathBuf,
     /// Number of lateral slosh modes N per tank: 1 to 50 (the numerical solver's limit), and 1 to 5 for a mission
@@ -291,6 +293,14 @@ pub struct FlyArgs {
     /// warning on stdout, in summary.json and at the top of report.html.
     #[arg(long)]
     pub deny_unstable: bool,
+    /// Step of the report's closed-loop section (a mission with an [autopilot]), with a unit: the loop is analysed
+    /// at every burn's start, then about every this long (a whole number of output steps, at least one), and at its
+    /// end. About 1 ms of work per point; the tables keep --step.
+    #[arg(long, default_value = "1s", allow_hyphen_values = true)]
+    pub stability_step: String,
+    /// Leave the closed-loop section out of the report, even for a mission with an [autopilot].
+    #[arg(long)]
+    pub no_stability: bool,
 }
 
 /// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`

@@ -67,6 +67,7 @@ fn default_run_flies_voyager_1973_into_slosh_out() {
     assert_eq!(
         entries(&dir.join("slosh-out")),
         [
+            ".slosh-output",
             "plots",
             "report.html",
             "summary.json",
@@ -374,18 +375,22 @@ fn bad_mission_files_exit_2_with_file_line_column_and_leave_nothing() {
 #[test]
 fn outputs_are_replaced_whole_or_not_at_all() {
     let dir = scratch("replace");
-    std::fs::create_dir(dir.join("res")).unwrap();
-    std::fs::write(dir.join("res/old.txt"), "previous run").unwrap();
+    std::fs::write(dir.join("good.toml"), MISSION).unwrap();
+    assert_eq!(
+        slosh_in(&dir, &["fly", "good.toml", "--out", "res"])
+            .status
+            .code(),
+        Some(0)
+    );
+    std::fs::write(dir.join("res/old.txt"), "added to the previous run").unwrap();
     std::fs::write(dir.join("bad.toml"), MISSION.replacen("4000N", "4000", 1)).unwrap();
     let out = slosh_in(&dir, &["fly", "bad.toml", "--out", "res"]);
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(
-        entries(&dir.join("res")),
-        ["old.txt"],
+    assert!(
+        dir.join("res/old.txt").exists(),
         "a failed run must not touch the previous output"
     );
 
-    std::fs::write(dir.join("good.toml"), MISSION).unwrap();
     let out = slosh_in(&dir, &["fly", "good.toml", "--out", "res"]);
     assert_eq!(
         out.status.code(),
@@ -393,11 +398,11 @@ fn outputs_are_replaced_whole_or_not_at_all() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // The run's files replace their namesakes; a file it did not write is left alone (so `--out .` is safe).
+    // The output directory is replaced whole: a file the run did not write goes with the previous run.
     assert_eq!(
         entries(&dir.join("res")),
         [
-            "old.txt",
+            ".slosh-output",
             "plots",
             "report.html",
             "summary.json",
@@ -536,19 +541,21 @@ fn an_unstable_closed_loop_is_reported_everywhere() {
         "{stdout}"
     );
     assert!(
-        stdout.contains("midcourse      0 of 64 points unstable"),
+        // 63 of the 64 output times: at ignition the oxidizer tanks are full (outside the model), so not analysed.
+        stdout.contains("midcourse      0 of 63 points unstable"),
         "{stdout}"
     );
 
     let summary = summary_json(&dir.join("o"));
     let warnings = summary["warnings"].as_array().unwrap();
-    assert_eq!(warnings.len(), 1, "{warnings:?}");
-    assert!(
-        warnings[0]
-            .as_str()
-            .unwrap()
-            .contains("UNSTABLE in orbit-trim")
-    );
+    // The closed loop's one warning, beside the full oxidizer tanks' at ignition.
+    let unstable: Vec<&str> = warnings
+        .iter()
+        .filter_map(|w| w.as_str())
+        .filter(|w| w.contains("UNSTABLE"))
+        .collect();
+    assert_eq!(unstable.len(), 1, "{warnings:?}");
+    assert!(unstable[0].contains("UNSTABLE in orbit-trim"));
     let stability = summary["stability"].as_array().unwrap();
     assert_eq!(stability.len(), 3);
     let trim = &stability[2];
@@ -611,6 +618,7 @@ fn deny_unstable_exits_3_on_an_unstable_loop_and_0_on_a_stable_one() {
     assert_eq!(
         entries(&dir.join("bad")),
         [
+            ".slosh-output",
             "plots",
             "report.html",
             "summary.json",

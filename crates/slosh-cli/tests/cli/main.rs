@@ -11,6 +11,7 @@ mod edges;
 mod export;
 mod fly;
 mod model_table;
+mod outdir;
 mod pitch;
 mod plant;
 mod report_browser;

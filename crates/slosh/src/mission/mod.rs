@@ -3,7 +3,7 @@
 //! propellant slosh model parameters vary with burn time during the various maneuvers").
 //!
 //! - [`config`]: the TOML mission file and the validated [`Mission`] (field reference: `docs/mission-file.md`);
-//! - [`fly()`]: the [`Timeline`] of models over burn time;
+//! - [`fly()`]: the [`Timeline`] of models over burn time ([`timeline`]: its rows and summaries);
 //! - [`output`]: the tidy CSV writer and the serializable JSON views;
 //! - [`model_table`]: every tank's model at the ignition and cut-off of every maneuver (`summary.json`, the report);
 //! - [`presets()`]: the memo's missions (§II.F, Appendix B), embedded in the library.
@@ -20,13 +20,16 @@
 //! # Ok::<(), slosh::mission::MissionError>(())
 //! ```
 
+mod burn;
+mod burn_summary;
 mod check;
+mod coast;
 pub mod compare;
 pub mod config;
 pub mod fly;
 pub mod model_table;
 pub mod output;
-mod outside;
+pub mod timeline;
 pub mod true_shape;
 
 pub use crate::capillary::OutsideModel;
@@ -34,9 +37,10 @@ pub use config::{
     Burn, Coast, EndCondition, Engine, EquivalentCylinder, Location, Maneuver, ManeuverKind,
     MassItem, Mission, Role, Tank, TankShape,
 };
-pub use fly::{
+pub use fly::{fly, planned_rows};
+pub use timeline::{
     FlyOptions, ManeuverSummary, Omega1Extremes, OutsideInterval, RowStatus, TankSummary, Timeline,
-    TimelineRow, fly,
+    TimelineRow,
 };
 
 /// Why a mission could not be read or flown. Display is always one line.
@@ -149,6 +153,23 @@ mod tests {
                 .unwrap_or_else(|e| panic!("{}: {e}", preset.name));
             fly(&mission, &FlyOptions::default())
                 .unwrap_or_else(|e| panic!("{}: {e}", preset.name));
+        }
+    }
+
+    #[test]
+    fn planned_rows_counts_the_rows_the_flight_makes() {
+        for preset in presets() {
+            let mission = preset.mission().unwrap();
+            for step_s in [1.0, 0.37, 7.0] {
+                let options = FlyOptions { n_modes: 1, step_s };
+                let flown = fly(&mission, &options).unwrap().rows.len();
+                assert_eq!(
+                    planned_rows(&mission, &options).unwrap(),
+                    flown,
+                    "{} at {step_s} s",
+                    preset.name
+                );
+            }
         }
     }
 }

@@ -11,7 +11,7 @@ use crate::capillary::OutsideModel;
 use crate::schema::{self, ModelRecord};
 
 use super::config::{EndCondition, EquivalentCylinder, ManeuverKind, Mission, Role};
-use super::fly::{ManeuverSummary, Timeline};
+use super::timeline::{ManeuverSummary, Timeline};
 
 /// The fixed columns of `timeline.csv`, before the model's ([`schema::csv_columns`]); the last three are the
 /// model's state ([`schema::STATE_COLUMNS`]), known outside the model too.
@@ -125,7 +125,7 @@ struct CsvNames {
     empty_model: String,
 }
 
-fn format_rows(rows: &[super::fly::TimelineRow], names: &CsvNames, out: &mut Vec<u8>) {
+fn format_rows(rows: &[super::timeline::TimelineRow], names: &CsvNames, out: &mut Vec<u8>) {
     let mut floats = ryu::Buffer::new();
     let mut number = |out: &mut Vec<u8>, value: f64| {
         out.push(b',');

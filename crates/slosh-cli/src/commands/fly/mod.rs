@@ -9,14 +9,20 @@ use std::io::{BufWriter, Write};
 use std::path::Path;
 
 use serde::Serialize;
-use slosh::control::StabilitySweep;
+use slosh::control::{
+    Autopilot, ControlError, Sampling, StabilityOptions, StabilitySweep, VehicleGeometry,
+    sweep_flown_sampled,
+};
 use slosh::mission::output::{SummaryRecord, TimelineRecord, write_timeline_csv};
-use slosh::mission::{Mission, Timeline, presets};
+use slosh::mission::{Mission, MissionError, Timeline, presets};
+use slosh::units::Dimension;
 
 use crate::args::FlyArgs;
 use crate::commands::stability;
-use crate::input::CliError;
-use crate::input::flight::{fly_mission, fly_options, load_autopilot, load_mission};
+use crate::input::flight::{
+    check_table_size, fly_mission, fly_options, load_autopilot, load_mission,
+};
+use crate::input::{CliError, positive};
 use crate::output::Staged;
 use crate::output::display_units::UnitSystem;
 use crate::output::number::count;
@@ -29,12 +35,16 @@ const DEFAULT_PRESET: &str = "voyager-1973";
 pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     crate::input::output_dir("--out", &args.out)?;
     let options = fly_options(&args.step, args.modes)?;
+    let stability_step_s = positive("--stability-step", &args.stability_step, Dimension::Time)?;
     let units = UnitSystem::parse(&args.units)?;
     let mission = load_mission(
         args.mission.as_deref(),
         args.preset.as_deref(),
         Some(DEFAULT_PRESET),
     )?;
+    check_table_size(&mission, &options, &args.step)?;
+    // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
+    let staged = Staged::begin(&args.out)?;
     // The flight is one library call; the bar counts it as one item and each written file after it (the figures
     // take most of the time), so the library needs no callback.
     let mut progress = Progress::new(0);
@@ -49,26 +59,33 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
         &mission,
     )?;
     let flight = match autopilot {
-        Some(autopilot) => {
+        Some(autopilot) if !args.no_stability => {
             crate::input::ranges::modes(
                 args.modes,
                 crate::input::ranges::CLOSED_LOOP_MAX_MODES,
                 "the report's closed-loop analysis of a mission with an [autopilot]",
             )?;
-            progress.at(0, "closed loop");
-            let result = stability::analyse_flown(&mission, &autopilot, timeline, &args.step)?;
+            // A whole number of output steps, at least one, so every analysed time is a row of the tables.
+            let stride = (stability_step_s / options.step_s).round().max(1.0);
+            let stride = if stride < usize::MAX as f64 {
+                stride as usize
+            } else {
+                usize::MAX
+            };
+            let result = closed_loop(&mission, &autopilot, timeline, stride, &mut progress)?;
             let summaries = stability::summaries(&mission, &result);
             let warnings = stability::warnings(&summaries, &result.autopilot);
             Flight::ClosedLoop(ClosedLoop {
                 result,
                 summaries,
                 warnings,
+                stride,
             })
         }
-        None => Flight::Open(timeline),
+        _ => Flight::Open(timeline),
     };
     let figures = write_outputs(
-        &args.out,
+        staged,
         &mission,
         flight.timeline(),
         flight.closed_loop(),
@@ -106,6 +123,46 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     }
     let summaries = flight.closed_loop().map_or(&[][..], |c| &c.summaries);
     stability::deny_unstable(args.deny_unstable, summaries)
+}
+
+/// The closed loop at every `stride`-th output time of each burn (and its last), moving the bar as it goes.
+fn closed_loop(
+    mission: &Mission,
+    autopilot: &Autopilot,
+    timeline: Timeline,
+    stride: usize,
+    progress: &mut Progress,
+) -> Result<StabilitySweep, CliError> {
+    let geometry = VehicleGeometry::from_mission(mission).map_err(CliError::Mission)?;
+    let points_per_decade = StabilityOptions::default().points_per_decade;
+    progress.phase(0);
+    progress.at(0, "closed loop");
+    let bar = std::sync::Mutex::new(progress);
+    let tick = |done: usize, total: usize| {
+        if let Ok(mut bar) = bar.lock() {
+            bar.set_total(total);
+            bar.at(done, "closed loop");
+        }
+    };
+    let sampling = Sampling {
+        stride,
+        progress: Some(&tick),
+    };
+    sweep_flown_sampled(
+        mission,
+        &geometry,
+        autopilot,
+        timeline,
+        points_per_decade,
+        &sampling,
+    )
+    .map_err(|error| match error {
+        ControlError::Mission(error) => CliError::Mission(error),
+        other => CliError::Mission(MissionError::File {
+            file: mission.source.clone(),
+            problem: other.to_string(),
+        }),
+    })
 }
 
 /// One line per burn from the closed-loop section of the report.
@@ -151,6 +208,24 @@ struct ClosedLoop {
     summaries: Vec<stability::ManeuverStability>,
     /// [`stability::warnings`]: on stdout, in summary.json and at the top of the report.
     warnings: Vec<String>,
+    /// Output steps between analysed times.
+    stride: usize,
+}
+
+/// Where the report's closed-loop section comes from.
+fn closed_loop_note(step_s: f64, stride: usize) -> String {
+    let at = if stride == 1 {
+        "output step".to_string()
+    } else {
+        format!(
+            "output step taken every {stride} steps ({} s; --stability-step) and at each burn's end",
+            step_s * stride as f64
+        )
+    };
+    format!(
+        "From the mission's [autopilot] table, on the flight's modes and {at}; `slosh stability` writes the tables \
+         (stability.csv, poles.csv, stability.json)."
+    )
 }
 
 /// The flight, on its own or inside its closed-loop analysis (which took the timeline rather than flying again).
@@ -175,10 +250,10 @@ impl Flight {
     }
 }
 
-/// Writes every file into a temporary sibling of `out`, then puts it in place, so a failure leaves either the
-/// previous `out` or nothing, never a partial one.
+/// Writes every file into the staging directory, then puts it in place of the output directory whole, so a failure
+/// leaves either the previous output or nothing, never a partial one.
 fn write_outputs(
-    out: &Path,
+    staged: Staged,
     mission: &Mission,
     timeline: &Timeline,
     closed_loop: Option<&ClosedLoop>,
@@ -196,9 +271,8 @@ fn write_outputs(
         figures
     });
     // flight, data files, figures, report
-    progress.set_total(2 + figures.len() + loop_figures.len() + 1);
+    progress.phase(2 + figures.len() + loop_figures.len() + 1);
     progress.at(1, "timeline.csv, timeline.json, summary.json");
-    let staged = Staged::begin(out)?;
     write_data(staged.dir(), mission, timeline, closed_loop, timeline_json)?;
     for (f, figure) in figures.iter().enumerate() {
         progress.at(2 + f, &format!("plots/{}", figure.stem));
@@ -220,11 +294,9 @@ fn write_outputs(
     if let Some(closed_loop) = closed_loop {
         let mut section =
             stability::section(&closed_loop.result, &closed_loop.summaries, &loop_figures);
-        section.paragraphs.push(
-            "From the mission's [autopilot] table, on the flight's modes and output step; `slosh stability` writes \
-             the tables (stability.csv, poles.csv, stability.json)."
-                .into(),
-        );
+        section
+            .paragraphs
+            .push(closed_loop_note(timeline.step_s, closed_loop.stride));
         report.sections.push(section);
     }
     let html = report.to_html()?;

@@ -75,9 +75,8 @@ pub fn build_tank(args: &ShapeArgs) -> Result<AxisymmetricTank, CliError> {
             let shown = path.display().to_string();
             let text = slosh::numeric::contour::read(path)
                 .map_err(|e| CliError::input("--contour", &shown, e))?;
-            let points = slosh::numeric::contour::parse_points(&text)
-                .map_err(|e| CliError::input("--contour", &shown, e))?;
-            AxisymmetricTank::from_points(&points)
+            return slosh::numeric::contour::parse_tank(&text)
+                .map_err(|e| CliError::input("--contour", &shown, e));
         }
         _ => {
             return Err(CliError::input(

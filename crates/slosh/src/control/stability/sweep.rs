@@ -1,0 +1,196 @@
+//! The sweep: the closed loop at every output time of a flown mission, on all cores.
+
+use crate::mission::{Mission, OutsideModel, Timeline, TimelineRow, fly};
+
+use super::{SkippedTime, StabilityOptions, StabilityPoint, StabilitySweep, analyse};
+use crate::control::ControlError;
+use crate::control::config::Autopilot;
+use crate::control::vehicle::{VehicleGeometry, attached_items, pitch_plane};
+
+enum Point {
+    Analysed(Box<StabilityPoint>),
+    Skipped(SkippedTime),
+}
+
+/// Flies `mission` and analyses the closed loop at every output time the model covers; the others (coasts, tanks
+/// at Bo <= 10) are listed in [`StabilitySweep::skipped`].
+pub fn sweep(
+    mission: &Mission,
+    geometry: &VehicleGeometry,
+    autopilot: &Autopilot,
+    options: &StabilityOptions,
+) -> Result<StabilitySweep, ControlError> {
+    let timeline = fly(mission, &options.fly)?;
+    sweep_flown(
+        mission,
+        geometry,
+        autopilot,
+        timeline,
+        options.points_per_decade,
+    )
+}
+
+/// [`sweep`] of a mission already flown (`timeline` from [`fly`] of this `mission`), so that a caller that needs the
+/// flight anyway (`slosh fly`'s report) does not fly it twice.
+pub fn sweep_flown(
+    mission: &Mission,
+    geometry: &VehicleGeometry,
+    autopilot: &Autopilot,
+    timeline: Timeline,
+    points_per_decade: usize,
+) -> Result<StabilitySweep, ControlError> {
+    let every_time = Sampling {
+        stride: 1,
+        progress: None,
+    };
+    sweep_flown_sampled(
+        mission,
+        geometry,
+        autopilot,
+        timeline,
+        points_per_decade,
+        &every_time,
+    )
+}
+
+/// Which output times a sweep analyses, and who hears how far it is.
+#[derive(Clone, Copy)]
+pub struct Sampling<'a> {
+    /// Every `stride`-th output time of each maneuver from its first, and always its last: 1 analyses them all.
+    /// A flight's output step is for its tables; the closed loop changes on the time scale of the mass, so a
+    /// coarser step for it loses little and costs proportionally less.
+    pub stride: usize,
+    /// Called with (times done, times in all) as the sweep goes, from any worker thread.
+    pub progress: Option<&'a (dyn Fn(usize, usize) + Sync)>,
+}
+
+/// [`sweep_flown`] at the output times `sampling` selects, reporting its progress.
+pub fn sweep_flown_sampled(
+    mission: &Mission,
+    geometry: &VehicleGeometry,
+    autopilot: &Autopilot,
+    timeline: Timeline,
+    points_per_decade: usize,
+    sampling: &Sampling,
+) -> Result<StabilitySweep, ControlError> {
+    let n_tanks = mission.tanks.len();
+    let attached: Vec<Vec<bool>> = (0..mission.maneuvers.len())
+        .map(|k| attached_items(mission, k))
+        .collect();
+    let times = sampled_times(&timeline.rows, n_tanks, sampling.stride.max(1));
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let tick = || {
+        if let Some(progress) = sampling.progress {
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(n, times.len());
+        }
+    };
+    let point = |rows: &[TimelineRow]| -> Result<Point, ControlError> {
+        let first = &rows[0];
+        // A coast, or a tank outside the gravity-dominated model (Bo <= 10), has no frozen-time model at this time;
+        // a dry tank only carries no liquid.
+        if let Some(why) = rows
+            .iter()
+            .filter_map(|row| row.outside())
+            .find(|why| *why != OutsideModel::Dry)
+        {
+            return Ok(Point::Skipped(SkippedTime {
+                maneuver: first.maneuver,
+                t_s: first.t_s,
+                mission_time_s: first.mission_time_s,
+                reason: why.reason(),
+            }));
+        }
+        let plane = pitch_plane(
+            mission,
+            geometry,
+            &attached[first.maneuver],
+            rows,
+            autopilot.slosh_damping_ratio,
+        )?;
+        let analysis = analyse(&plane, autopilot, points_per_decade).map_err(|e| match e {
+            ControlError::Plant { problem, .. } => ControlError::Plant {
+                context: format!(
+                    "maneuver '{}', t = {:.3} s",
+                    mission.maneuvers[first.maneuver].name, first.t_s
+                ),
+                problem,
+            },
+            other => other,
+        })?;
+        let low_slosh_damping = analysis
+            .slosh
+            .iter()
+            .any(|s| s.damping_ratio < autopilot.damping_threshold);
+        Ok(Point::Analysed(Box::new(StabilityPoint {
+            maneuver: first.maneuver,
+            t_s: first.t_s,
+            mission_time_s: first.mission_time_s,
+            plane,
+            analysis,
+            low_slosh_damping,
+        })))
+    };
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, 8);
+    let per_thread = times.len().div_ceil(threads).max(1);
+    let results: Vec<Result<Vec<Point>, ControlError>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = times
+            .chunks(per_thread)
+            .map(|chunk| {
+                scope.spawn(|| {
+                    chunk
+                        .iter()
+                        .map(|rows| {
+                            let result = point(rows);
+                            tick();
+                            result
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a stability worker panicked"))
+            .collect()
+    });
+    let mut points = Vec::with_capacity(times.len());
+    let mut skipped = Vec::new();
+    for result in results {
+        for point in result? {
+            match point {
+                Point::Analysed(point) => points.push(*point),
+                Point::Skipped(time) => skipped.push(time),
+            }
+        }
+    }
+    Ok(StabilitySweep {
+        timeline,
+        autopilot: *autopilot,
+        points,
+        skipped,
+    })
+}
+
+/// The output times (each the rows of every tank) that a sweep at `stride` analyses: per maneuver its first time,
+/// every `stride`-th after it, and its last.
+fn sampled_times(rows: &[TimelineRow], n_tanks: usize, stride: usize) -> Vec<&[TimelineRow]> {
+    let all: Vec<&[TimelineRow]> = rows.chunks(n_tanks).collect();
+    let mut times = Vec::with_capacity(all.len() / stride + 2);
+    let mut index_in_maneuver = 0;
+    for (i, time) in all.iter().enumerate() {
+        if i > 0 && all[i - 1][0].maneuver != time[0].maneuver {
+            index_in_maneuver = 0;
+        }
+        let last = all
+            .get(i + 1)
+            .is_none_or(|next| next[0].maneuver != time[0].maneuver);
+        if index_in_maneuver % stride == 0 || last {
+            times.push(*time);
+        }
+        index_in_maneuver += 1;
+    }
+    times
+}
