@@ -250,12 +250,15 @@ impl PyFlight {
     fn stability(&self, py: Python<'_>, points_per_decade: usize) -> PyResult<PyStability> {
         let mission = &self.mission;
         let Some(autopilot) = self.autopilot else {
-            return Err(value_error(MissionError::File {
+            // The same located error as `slosh stability` gives.
+            return Err(value_error(MissionError::At {
                 file: mission.source.clone(),
-                problem:
-                    "no [autopilot] table: the closed-loop analysis needs the autopilot's gains \
-                          (docs/mission-file.md)"
-                        .into(),
+                line: 1,
+                column: 1,
+                field: "autopilot".into(),
+                problem: "missing: the file has no [autopilot] table, and the closed-loop analysis needs the \
+                          autopilot's gains (docs/mission-file.md)"
+                    .into(),
             }));
         };
         let geometry = VehicleGeometry::from_mission(mission).map_err(value_error)?;

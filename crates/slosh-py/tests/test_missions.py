@@ -52,7 +52,14 @@ def test_timeline_equals_cli_timeline_csv(name, flown):
 @pytest.mark.parametrize("name", PRESETS)
 def test_summary_equals_cli_summary_json(name, flown):
     _, summary = flown[name]
-    assert slosh.fly(name, n_modes=3, step_s=10.0).summary() == summary
+    ours = slosh.fly(name, n_modes=3, step_s=10.0).summary()
+    # The CLI adds its closed-loop section (`stability`, and the loop's warnings) to the flight's summary; the
+    # flight's own record must be equal key for key.
+    for key, value in ours.items():
+        if key == "warnings":
+            assert [w for w in summary[key] if "closed loop" not in w] == value
+        else:
+            assert summary[key] == value, key
 
 
 def test_mission_from_file_text_and_preset_fly_alike():

@@ -79,7 +79,7 @@ def model_effectors(model: Any, bottom_position_b_m, damping_ratio: float | None
                           "damping_matrix_n_s_m": (c * np.eye(3)).tolist(),
                           "p_hat_01_b": [0.0, 0.0, -1.0], "p_hat_02_b": [1.0, 0.0, 0.0], "p_hat_03_b": [0.0, -1.0, 0.0],
                           "bob_position_b_m": at(mode["height_above_bottom_m"])})
-    return {"tank": "tank", "liquid_mass_kg": record["total_mass_kg"], "bottom_position_b_m": bottom.tolist(),
+    return {"tank": "tank", "liquid_mass_kg": record["liquid_mass_kg"], "bottom_position_b_m": bottom.tolist(),
             "fixed_mass_kg": record["fixed_mass_kg"],
             "fixed_position_b_m": at(record["fixed_height_cg_preserving_above_bottom_m"]),
             "spring_mass_dampers": springs, "spherical_pendulums": pendulums}
