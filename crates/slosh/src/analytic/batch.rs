@@ -7,10 +7,9 @@
 //! agree to round-off (the test below holds every output to 1e-13 relative). No allocation; no Python-side or
 //! per-element work for a caller that already has contiguous arrays.
 //!
-//! The lanes are chosen at run time by [`pulp::Arch`]: AVX2+FMA (4 doubles) on x86-64 processors that have it,
-//! NEON (2) on aarch64, one double at a time otherwise; the same code, generic over [`pulp::Simd`], serves them
-//! all (and AVX-512's 8 lanes with pulp's `x86-v4` feature, which needs Rust 1.89), and the build needs no
-//! `target-cpu` flag.
+//! The lanes are chosen at run time by [`pulp::Arch`]: AVX-512 (8 doubles, pulp's `x86-v4` feature) or AVX2+FMA (4)
+//! on x86-64 processors that have them, NEON (2) on aarch64, one double at a time otherwise; the same code, generic
+//! over [`pulp::Simd`], serves them all, and the build needs no `target-cpu` flag.
 //! The last `len % lanes` states go through the same lane code on a padded copy.
 //!
 //! Per-mode outputs are mode-major: mode n (0-based k = n − 1) of state i is at `k * len + i`, so each mode is one

@@ -104,12 +104,16 @@ impl Columns {
 }
 
 /// Every arch the tests exercise: pulp's portable 1-, 2-, 4- and 8-lane emulations (on any machine), AVX2 where the
-/// processor has it, the arch dispatched at run time, and the public entry.
+/// processor has it, AVX-512 where it has that, the arch dispatched at run time, and the public entry.
 fn archs() -> Vec<&'static str> {
     let mut archs = vec!["scalar", "2 lanes", "4 lanes", "8 lanes"];
     #[cfg(target_arch = "x86_64")]
     if pulp::x86::V3::try_new().is_some() {
         archs.push("avx2");
+    }
+    #[cfg(target_arch = "x86_64")]
+    if pulp::x86::V4::try_new().is_some() {
+        archs.push("avx512");
     }
     archs.extend(["dispatched", "model_batch"]);
     archs
@@ -135,6 +139,8 @@ fn run_on(
         "8 lanes" => modes.model_batch_on(Scalar512b, states, out),
         #[cfg(target_arch = "x86_64")]
         "avx2" => modes.model_batch_on(pulp::x86::V3::try_new().unwrap(), states, out),
+        #[cfg(target_arch = "x86_64")]
+        "avx512" => modes.model_batch_on(pulp::x86::V4::try_new().unwrap(), states, out),
         "dispatched" => pulp::Arch::new().dispatch(Dispatched(modes, states, out)),
         _ => modes.model_batch(states, out),
     }
