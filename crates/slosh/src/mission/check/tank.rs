@@ -335,17 +335,17 @@ impl Checker<'_> {
                 .collect();
             let remaining = 1.0 - explicit;
             let tolerance = 1e-9;
-            if let Some(span) = last_span {
-                if remaining < -tolerance || (open.is_empty() && remaining.abs() > tolerance) {
-                    return self.error(
-                        &span,
-                        "tank.draw_fraction",
-                        format!(
-                            "the {} tanks' draw fractions sum to {explicit}, not 1",
-                            role.as_str()
-                        ),
-                    );
-                }
+            if let Some(span) = last_span
+                && (remaining < -tolerance || (open.is_empty() && remaining.abs() > tolerance))
+            {
+                return self.error(
+                    &span,
+                    "tank.draw_fraction",
+                    format!(
+                        "the {} tanks' draw fractions sum to {explicit}, not 1",
+                        role.as_str()
+                    ),
+                );
             }
             for &i in &open {
                 tanks[i].draw_fraction = remaining.max(0.0) / open.len() as f64;
