@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::mission::MissionError;
-use crate::mission::config::line_column;
+use crate::mission::location::line_column;
 use crate::units::{Dimension, parse_quantity};
 
 /// The largest gain (k_p rad/rad, k_d s, k_i 1/s) or time constant (s) accepted: 10^3.

@@ -9,9 +9,15 @@ use crate::units::STANDARD_GRAVITY_M_S2;
 
 use super::MissionError;
 use super::config::{Burn, EndCondition, Engine, EquivalentCylinder, Maneuver, Mission};
-use super::fly::{MAX_BURN_S, MAX_ROWS_PER_MANEUVER};
 use super::timeline::{ManeuverSummary, RowStatus, TimelineRow};
 use super::true_shape::TrueShape;
+
+/// The most rows one maneuver may produce (each holds a whole model, a few hundred bytes): a bound on memory, far
+/// above the 0.01-s voyager flight's 100,000 or so.
+pub const MAX_ROWS_PER_MANEUVER: usize = 20_000_000;
+
+/// The longest burn flown, s (about three years): beyond it the thrust is far too small for the vehicle.
+pub const MAX_BURN_S: f64 = 1e8;
 
 /// What stays fixed through a flight: the mission, the modes and each tank's geometry.
 pub(super) struct Flyer<'a> {

@@ -15,9 +15,10 @@ use crate::units::{Dimension, parse_quantity};
 
 use super::MissionError;
 use super::config::{
-    Burn, Coast, EndCondition, Engine, Location, Maneuver, ManeuverKind, MassItem, Mission, Role,
-    Tank, TankShape,
+    Burn, Coast, EndCondition, Engine, Maneuver, ManeuverKind, MassItem, Mission, Role, Tank,
+    TankShape,
 };
+use super::location::{Location, line_column};
 
 mod tank;
 
@@ -276,18 +277,6 @@ struct EndFile {
 // ---------------------------------------------------------------------------------------------------------------
 // Checking
 // ---------------------------------------------------------------------------------------------------------------
-
-/// 1-based line and column (in characters) of a byte offset.
-pub fn line_column(text: &str, offset: usize) -> Location {
-    let offset = offset.min(text.len());
-    let before = text.get(..offset).unwrap_or(text);
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    Location {
-        line,
-        column: before[line_start..].chars().count() + 1,
-    }
-}
 
 fn at(
     text: &str,

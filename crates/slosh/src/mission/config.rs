@@ -81,7 +81,7 @@ use crate::numeric::AxisymmetricTank;
 
 use super::MissionError;
 
-pub use super::check::line_column;
+pub use super::location::{Location, line_column};
 
 // ---------------------------------------------------------------------------------------------------------------
 // The validated mission (SI)
@@ -279,13 +279,6 @@ pub enum EndCondition {
     },
     /// Until the first tank that feeds the engine runs dry.
     Depleted,
-}
-
-/// A place in the mission file, 1-based.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Location {
-    pub line: usize,
-    pub column: usize,
 }
 
 /// One phase of the mission, flown in order: a burn or a coast.

@@ -42,19 +42,13 @@ use crate::model::{MechanicalModel, Producer};
 
 use super::MissionError;
 use super::burn::{Burning, Flyer};
+pub use super::burn::{MAX_BURN_S, MAX_ROWS_PER_MANEUVER};
 use super::coast::Coasting;
 use super::config::{ManeuverKind, Mission};
 pub use super::timeline::{
     FlyOptions, ManeuverSummary, Omega1Extremes, OutsideInterval, RowStatus, TankSummary, Timeline,
     TimelineRow,
 };
-
-/// The most rows one maneuver may produce (each holds a whole model, a few hundred bytes): a bound on memory, far
-/// above the 0.01-s voyager flight's 100,000 or so.
-pub const MAX_ROWS_PER_MANEUVER: usize = 20_000_000;
-
-/// The longest burn flown, s (about three years): beyond it the thrust is far too small for the vehicle.
-pub const MAX_BURN_S: f64 = 1e8;
 
 /// What carries over from one maneuver to the next.
 struct Vehicle {

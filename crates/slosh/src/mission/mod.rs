@@ -27,6 +27,7 @@ mod coast;
 pub mod compare;
 pub mod config;
 pub mod fly;
+pub mod location;
 pub mod model_table;
 pub mod output;
 pub mod timeline;
@@ -34,10 +35,11 @@ pub mod true_shape;
 
 pub use crate::capillary::OutsideModel;
 pub use config::{
-    Burn, Coast, EndCondition, Engine, EquivalentCylinder, Location, Maneuver, ManeuverKind,
-    MassItem, Mission, Role, Tank, TankShape,
+    Burn, Coast, EndCondition, Engine, EquivalentCylinder, Maneuver, ManeuverKind, MassItem,
+    Mission, Role, Tank, TankShape,
 };
 pub use fly::{fly, planned_rows};
+pub use location::Location;
 pub use timeline::{
     FlyOptions, ManeuverSummary, Omega1Extremes, OutsideInterval, RowStatus, TankSummary, Timeline,
     TimelineRow,
