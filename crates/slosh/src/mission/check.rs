@@ -16,7 +16,7 @@ use crate::units::{Dimension, parse_quantity};
 use super::MissionError;
 use super::config::{
     Burn, Coast, EndCondition, Engine, Maneuver, ManeuverKind, MassItem, Mission, Role, Tank,
-    TankShape,
+    TankShape, read_text,
 };
 use super::location::{Location, line_column};
 
@@ -124,12 +124,23 @@ fn readable(value: f64) -> String {
 /// The longest name, characters: names become file names (plots/NAME-*.svg) and table cells.
 pub const MAX_NAME_CHARS: usize = 64;
 
+impl Mission {
+    /// Reads and checks a mission file.
+    pub fn load(path: &Path) -> Result<Mission, MissionError> {
+        let source = path.display().to_string();
+        let text = read_text(path)?;
+        parse(&text, &source, path.parent())
+    }
+
+    /// Parses and checks mission TOML; `source` names it in messages. A contour `file` is read relative to the
+    /// current directory.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Mission, MissionError> {
+        parse(text, source, None)
+    }
+}
+
 /// Parses and checks mission TOML; `source` names it in messages.
-pub(super) fn parse(
-    text: &str,
-    source: &str,
-    base_dir: Option<&Path>,
-) -> Result<Mission, MissionError> {
+fn parse(text: &str, source: &str, base_dir: Option<&Path>) -> Result<Mission, MissionError> {
     let file: MissionFile = toml::from_str(text).map_err(|error| {
         let span = error.span().unwrap_or(0..0);
         let field = field_at(text, &span);

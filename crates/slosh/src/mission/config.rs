@@ -336,20 +336,9 @@ impl Maneuver {
     }
 }
 
+// `Mission::load` and `Mission::from_toml_str` are in `check`, beside the checks they run: `check` builds these
+// types, so this file does not import it back.
 impl Mission {
-    /// Reads and checks a mission file.
-    pub fn load(path: &Path) -> Result<Mission, MissionError> {
-        let source = path.display().to_string();
-        let text = read_text(path)?;
-        super::check::parse(&text, &source, path.parent())
-    }
-
-    /// Parses and checks mission TOML; `source` names it in messages. A contour `file` is read relative to the
-    /// current directory.
-    pub fn from_toml_str(text: &str, source: &str) -> Result<Mission, MissionError> {
-        super::check::parse(text, source, None)
-    }
-
     /// The vehicle's initial mass: every mass item plus every tank's load, kg.
     pub fn initial_mass_kg(&self) -> f64 {
         self.mass_items.iter().map(|item| item.mass_kg).sum::<f64>()

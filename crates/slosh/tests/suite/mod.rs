@@ -8,6 +8,7 @@ mod damping;
 mod dynamic_similarity;
 mod fluid_series;
 mod full_tank;
+mod import_circles;
 mod memo_example;
 mod mission;
 mod numeric;
