@@ -16,7 +16,7 @@
 //!   Basilisk's damping matrix D = c_n I₃: the bob's viscous force −D l̇ gives m L² θ̈ + c L² θ̇ + m g L θ = 0, the
 //!   same ζ_n as the spring;
 //! - the fixed mass m_0 sits where it keeps the model's centre of mass at the liquid's (SP-106 §6.2 l_0,
-//!   [`MechanicalModel::fixed_height_cg_preserving_from_surface_m`](crate::model::MechanicalModel::fixed_height_cg_preserving_from_surface_m)), so the vehicle's mass properties in Basilisk are
+//!   [`MechanicalModel::fixed_height_cg_preserving_from_surface_m`]), so the vehicle's mass properties in Basilisk are
 //!   the true ones at rest; the memo's Eq. (26) height, which instead matches the moment transfer function, is given
 //!   alongside.
 //!
@@ -42,6 +42,9 @@
 //! a Basilisk simulation of such a phase needs a low-gravity model this crate does not have. The file lists those
 //! intervals in `skipped`. A dry tank is written, marked with `outside_model` (its reason) and no effectors: its
 //! liquid mass is zero, which is a fact, not a model.
+//!
+//! [`MechanicalModel::fixed_height_cg_preserving_from_surface_m`]:
+//!     crate::model::MechanicalModel::fixed_height_cg_preserving_from_surface_m
 
 use crate::capillary::OutsideModel;
 use crate::mission::{Mission, MissionError, Timeline, TimelineRow};
