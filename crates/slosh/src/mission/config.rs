@@ -81,7 +81,7 @@ use crate::numeric::AxisymmetricTank;
 
 use super::MissionError;
 
-pub use super::check::line_column;
+pub use super::location::{Location, line_column};
 
 // ---------------------------------------------------------------------------------------------------------------
 // The validated mission (SI)
@@ -281,13 +281,6 @@ pub enum EndCondition {
     Depleted,
 }
 
-/// A place in the mission file, 1-based.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Location {
-    pub line: usize,
-    pub column: usize,
-}
-
 /// One phase of the mission, flown in order: a burn or a coast.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Maneuver {
@@ -343,20 +336,9 @@ impl Maneuver {
     }
 }
 
+// `Mission::load` and `Mission::from_toml_str` are in `check`, beside the checks they run: `check` builds these
+// types, so this file does not import it back.
 impl Mission {
-    /// Reads and checks a mission file.
-    pub fn load(path: &Path) -> Result<Mission, MissionError> {
-        let source = path.display().to_string();
-        let text = read_text(path)?;
-        super::check::parse(&text, &source, path.parent())
-    }
-
-    /// Parses and checks mission TOML; `source` names it in messages. A contour `file` is read relative to the
-    /// current directory.
-    pub fn from_toml_str(text: &str, source: &str) -> Result<Mission, MissionError> {
-        super::check::parse(text, source, None)
-    }
-
     /// The vehicle's initial mass: every mass item plus every tank's load, kg.
     pub fn initial_mass_kg(&self) -> f64 {
         self.mass_items.iter().map(|item| item.mass_kg).sum::<f64>()
