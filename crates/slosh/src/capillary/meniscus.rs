@@ -1,0 +1,684 @@
+//! The static meniscus: the axisymmetric equilibrium free surface of a liquid under surface tension and an axial
+//! acceleration, in any tank of the numerical solver, at a given liquid volume and contact angle.
+//!
+//! ## Equations
+//! Young–Laplace (Concus, Crane & Satterlee 1967; Dodge 2000 ch. 10; Myshkis et al., *Low-Gravity Fluid Mechanics*
+//! ch. 2): across the interface the pressure jumps by σ times the mean-curvature sum, p_gas − p_liquid = σ (κ₁ + κ₂),
+//! and the liquid is hydrostatic, p_liquid = P − ρ a z, with a the acceleration pushing the liquid toward the tank's
+//! bottom (z up from the bottom, as in [`crate::numeric::AxisymmetricTank`]). With lengths scaled by the tank's
+//! largest radius L and the Bond number Bo = ρ a L²/σ (memo Eq. 1 with L for r), the meridian (r(s), z(s)),
+//! parametrised by arc length s from the apex on the axis, with ψ the angle of its tangent above the horizontal,
+//! obeys
+//!
+//! r′ = cos ψ,  z′ = sin ψ,  ψ′ = 2b + Bo (z − z₀) − sin ψ / r,
+//!
+//! where z₀ is the apex height and b the apex curvature (both principal curvatures equal b there, so ψ′(0) = b, the
+//! limit of the last term). Bo may be zero (weightlessness) or negative (the acceleration pulling the liquid away
+//! from the bottom); the equations do not change.
+//!
+//! ## Conditions
+//! - Contact angle θ, measured through the liquid between the interface and the wall: where the meridian meets the
+//!   wall, ψ = α − θ, α the angle above the horizontal of the wall's tangent traced upward (90° on a vertical wall,
+//!   so θ = 90° is a flat surface there and θ = 0 a surface tangent to the wall).
+//! - Volume: the liquid is the tank below the contact height z_c less the region between the meniscus and the plane
+//!   z = z_c, which by Green's theorem on the closed meridian loop apex → contact → axis is ∫ π r² dz along the
+//!   meniscus (negative where the meniscus lies above the plane), so V = V_tank(z_c) − ∫ π r² sin ψ ds exactly.
+//!
+//! The two conditions fix the two unknowns (b, z₀). They are solved by Newton's method with a finite-difference
+//! Jacobian, by continuation in the contact angle from the wall's angle at the flat fill height (90° on a vertical
+//! wall), where the flat surface holding the same volume is exact at every Bo, so that a thin wall boundary layer at
+//! large Bo is reached from a nearby solution.
+//!
+//! ## Integration
+//! Dormand–Prince 5(4) with local error control and the wall crossing located inside the step (by the secant method
+//! on a single step from the step's start). Written here rather than taken from a crate because the crossing of the
+//! wall — an event in a function of two of the state's components and the tank's contour — is what ends the
+//! integration, and the Rust ODE crates seen (`ode_solvers`, `diffsol`) integrate to given output times without
+//! events. The error estimate of a result is the change of the contact height and apex curvature when the solve is
+//! repeated at a 100 times looser integration tolerance.
+//!
+//! ## Refusals
+//! An axisymmetric meniscus spanning the tank from the axis to the wall may not exist: the surface may reach the
+//! bottom (liquid leaving the bottom: a dry spot), or the top, or turn back before the wall (in a sphere at Bo = 0
+//! and θ = 0 the equilibrium is a spherical bubble, not a surface spanning the tank). Those are refused with the
+//! reason; so is a contact on a horizontal piece of the wall (a flat bottom or top), where the contact angle does not
+//! fix the surface.
+
+use crate::error::{InputError, require_positive};
+use crate::numeric::{AxisymmetricTank, Segment};
+
+/// Relative integration tolerance of [`solve`] (per step, on the state scaled by the tank's largest radius).
+const TOLERANCE: f64 = 1e-11;
+/// Continuation steps in the contact angle from 90° to the one asked for.
+const CONTINUATION_STEPS: usize = 8;
+/// The largest |Bo| solved. Shooting from the axis amplifies an error in the apex curvature by about I₀(√|Bo|) at
+/// the wall (the linearised equation is the modified Bessel equation), e^10 ≈ 2·10⁴ at 100, which the integration
+/// tolerance still absorbs to about 1e-7; above it the surface is flat but for a wall layer of the capillary length,
+/// the gravity model's regime.
+pub const MAX_BOND: f64 = 100.0;
+/// Contact angles below this (10°) are sought by the surface's steepness rather than by its crossing of the wall.
+const GRAZING_RAD: f64 = 10.0 * std::f64::consts::PI / 180.0;
+/// Newton iterations per continuation step.
+const NEWTON_ITERATIONS: usize = 40;
+
+/// The input of a meniscus: the liquid's volume, its physics and the acceleration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeniscusInput {
+    pub liquid_volume_m3: f64,
+    pub density_kg_m3: f64,
+    pub surface_tension_n_m: f64,
+    /// Axial acceleration pushing the liquid toward the bottom (negative: away from it), m/s².
+    pub accel_m_s2: f64,
+    /// Static contact angle through the liquid, rad, in [0, π].
+    pub contact_angle_rad: f64,
+}
+
+/// One point of the meniscus meridian.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeniscusPoint {
+    pub r_m: f64,
+    /// Height above the tank's lowest point, m.
+    pub z_from_bottom_m: f64,
+    /// Angle of the meridian's tangent above the horizontal, rad.
+    pub slope_angle_rad: f64,
+    /// Arc length from the apex, m.
+    pub arc_length_m: f64,
+}
+
+/// The equilibrium meniscus.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Meniscus {
+    /// Bo = ρ a L²/σ with L the tank's largest radius.
+    pub bond_number: f64,
+    /// Height of the surface on the axis, above the tank's lowest point, m.
+    pub apex_height_from_bottom_m: f64,
+    /// Height of the contact line above the tank's lowest point, m.
+    pub contact_height_from_bottom_m: f64,
+    pub contact_radius_m: f64,
+    /// Curvature of the meridian at the apex (positive: concave up), 1/m.
+    pub apex_curvature_1_m: f64,
+    /// The meridian from the apex to the contact line.
+    pub profile: Vec<MeniscusPoint>,
+    /// Estimated error of the contact and apex heights, m.
+    pub height_error_m: f64,
+}
+
+/// The equilibrium meniscus of `input` in `tank`, or why there is none.
+pub fn solve(tank: &AxisymmetricTank, input: &MeniscusInput) -> Result<Meniscus, InputError> {
+    let length_m = tank.max_radius_m();
+    let volume = require_positive("liquid_volume_m3", input.liquid_volume_m3)?;
+    if volume >= tank.capacity_m3() {
+        return Err(InputError::new(
+            "liquid_volume_m3",
+            volume,
+            "is not less than the tank's capacity (a full tank has no free surface)",
+        ));
+    }
+    let density = require_positive("density_kg_m3", input.density_kg_m3)?;
+    let sigma = require_positive("surface_tension_n_m", input.surface_tension_n_m)?;
+    let theta = input.contact_angle_rad;
+    if !(0.0..=std::f64::consts::PI).contains(&theta) {
+        return Err(InputError::new(
+            "contact_angle_rad",
+            theta,
+            "must be within [0, π]",
+        ));
+    }
+    if !input.accel_m_s2.is_finite() {
+        return Err(InputError::new(
+            "accel_m_s2",
+            input.accel_m_s2,
+            "must be a finite number",
+        ));
+    }
+    let bond = density * input.accel_m_s2 * length_m * length_m / sigma;
+    if bond.abs() > MAX_BOND {
+        return Err(InputError::new(
+            "bond_number",
+            bond,
+            "is outside the meniscus solver's range |Bo| <= 100 (above it the surface is flat but for a thin wall \
+             layer: the gravity model applies)",
+        ));
+    }
+    let problem = Problem {
+        wall: Wall::of(tank),
+        bond,
+        volume: volume / length_m.powi(3),
+    };
+    let fine = problem.solve(theta, TOLERANCE)?;
+    let coarse = problem.solve(theta, 100.0 * TOLERANCE)?;
+    let height_error = (fine.contact_z - coarse.contact_z)
+        .abs()
+        .max((fine.z0 - coarse.z0).abs());
+    let profile = problem
+        .trace(fine.b, fine.z0, fine.stop, TOLERANCE, true)
+        .map_err(|why| why.error(theta))?
+        .points
+        .iter()
+        .map(|p| MeniscusPoint {
+            r_m: p.r * length_m,
+            z_from_bottom_m: p.z * length_m,
+            slope_angle_rad: p.psi,
+            arc_length_m: p.s * length_m,
+        })
+        .collect();
+    Ok(Meniscus {
+        bond_number: bond,
+        apex_height_from_bottom_m: fine.z0 * length_m,
+        contact_height_from_bottom_m: fine.contact_z * length_m,
+        contact_radius_m: fine.contact_r * length_m,
+        apex_curvature_1_m: fine.b / length_m,
+        profile,
+        // The looser solve's change, with a floor at the tolerance's own scale.
+        height_error_m: (height_error + 10.0 * TOLERANCE) * length_m,
+    })
+}
+
+/// The tank's wall, scaled by its largest radius.
+struct Wall {
+    segments: Vec<Segment>,
+    height: f64,
+    rule: Vec<(f64, f64)>,
+}
+
+impl Wall {
+    fn of(tank: &AxisymmetricTank) -> Wall {
+        let l = tank.max_radius_m();
+        let segments = tank
+            .segments()
+            .iter()
+            .map(|seg| match *seg {
+                Segment::Line { z0, r0, z1, r1 } => Segment::Line {
+                    z0: z0 / l,
+                    r0: r0 / l,
+                    z1: z1 / l,
+                    r1: r1 / l,
+                },
+                Segment::Arc {
+                    zc,
+                    rc,
+                    ar,
+                    bz,
+                    t0,
+                    t1,
+                } => Segment::Arc {
+                    zc: zc / l,
+                    rc: rc / l,
+                    ar: ar / l,
+                    bz: bz / l,
+                    t0,
+                    t1,
+                },
+            })
+            .collect();
+        Wall {
+            segments,
+            height: tank.height_m() / l,
+            rule: crate::numeric::quadrature::gauss_legendre(24),
+        }
+    }
+
+    /// The segment that rises past height z, and its parameter there.
+    fn at(&self, z: f64) -> Option<(&Segment, f64)> {
+        self.segments
+            .iter()
+            .find(|seg| seg.z_end() > z)
+            .map(|seg| (seg, seg.u_at_z(z)))
+    }
+
+    /// Wall radius at height z (0 outside the tank).
+    fn radius(&self, z: f64) -> f64 {
+        self.at(z).map_or(0.0, |(seg, u)| seg.point(u).1)
+    }
+
+    /// Angle above the horizontal of the wall's upward tangent at height z.
+    fn angle(&self, z: f64) -> f64 {
+        self.at(z).map_or(0.0, |(seg, u)| {
+            let (dz, dr) = seg.tangent(u);
+            dz.atan2(dr)
+        })
+    }
+
+    /// Volume below height z, in units of L³ (the contour's own quadrature, as [`AxisymmetricTank::volume_m3`]).
+    fn volume(&self, z: f64) -> f64 {
+        let pi = std::f64::consts::PI;
+        let z = z.clamp(0.0, self.height);
+        let mut volume = 0.0;
+        for seg in &self.segments {
+            if seg.z_start() >= z {
+                break;
+            }
+            let u1 = if seg.z_end() > z { seg.u_at_z(z) } else { 1.0 };
+            volume += gauss(&self.rule, 0.0, u1, |u| {
+                let (_, r) = seg.point(u);
+                pi * r * r * seg.tangent(u).0
+            });
+        }
+        volume
+    }
+}
+
+/// ∫_a^b f by 24-point Gauss–Legendre (as the contour's own volumes).
+fn gauss(rule: &[(f64, f64)], a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let half = 0.5 * (b - a);
+    rule.iter()
+        .map(|&(x, w)| w * f(a + half * (x + 1.0)))
+        .sum::<f64>()
+        * half
+}
+
+struct Problem {
+    wall: Wall,
+    bond: f64,
+    volume: f64,
+}
+
+/// A solution in scaled units.
+#[derive(Debug, Clone, Copy)]
+struct Solution {
+    stop: Stop,
+    b: f64,
+    z0: f64,
+    contact_z: f64,
+    contact_r: f64,
+}
+
+/// The event that ends a trace.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Stop {
+    /// The meridian meets the wall.
+    Wall,
+    /// The meridian reaches the steepness of the contact angle θ at its height.
+    Angle(f64),
+}
+
+/// Why a trace from the apex did not reach the wall.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum NoContact {
+    Bottom,
+    Top,
+    TurnsBack,
+    Horizontal,
+}
+
+impl NoContact {
+    fn error(self, theta: f64) -> InputError {
+        let problem = match self {
+            NoContact::Bottom => {
+                "gives no axisymmetric meniscus: the surface would reach the tank's bottom (a dry spot)"
+            }
+            NoContact::Top => {
+                "gives no axisymmetric meniscus: the surface would reach the tank's top"
+            }
+            NoContact::TurnsBack => {
+                "gives no axisymmetric meniscus spanning the tank: the surface closes on itself (a bubble)"
+            }
+            NoContact::Horizontal => {
+                "gives no meniscus: the surface would meet a horizontal part of the wall (a flat bottom or top)"
+            }
+        };
+        InputError::new("contact_angle_rad", theta, problem)
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    r: f64,
+    z: f64,
+    psi: f64,
+    s: f64,
+}
+
+struct Trace {
+    contact: Point,
+    /// ∫ π r² sin ψ ds along the meniscus.
+    pocket: f64,
+    points: Vec<Point>,
+}
+
+/// State: r, z, ψ, ∫ π r² sin ψ ds.
+type State = [f64; 4];
+
+impl Problem {
+    fn derivative(&self, b: f64, z0: f64, y: &State) -> State {
+        let (r, z, psi) = (y[0], y[1], y[2]);
+        let sin_over_r = if r > 1e-12 { psi.sin() / r } else { b };
+        let (s, c) = psi.sin_cos();
+        [
+            c,
+            s,
+            2.0 * b + self.bond * (z - z0) - sin_over_r,
+            std::f64::consts::PI * r * r * s,
+        ]
+    }
+
+    /// r − R_wall(z): negative inside the tank.
+    fn outside(&self, y: &State) -> f64 {
+        y[0] - self.wall.radius(y[1])
+    }
+
+    /// ψ − (α(z) − θ): negative while the surface is less steep than the contact condition at its height.
+    fn steepness(&self, theta: f64, y: &State) -> f64 {
+        y[2] - (self.wall.angle(y[1]) - theta)
+    }
+
+    /// Where a trace stops: negative before the event, zero at it.
+    fn event(&self, stop: Stop, y: &State) -> f64 {
+        match stop {
+            Stop::Wall => self.outside(y),
+            Stop::Angle(theta) => self.steepness(theta, y),
+        }
+    }
+
+    /// How the contact is sought for contact angle θ: where the surface meets the wall at a grazing angle (θ below
+    /// [`GRAZING_RAD`] and half the wall's angle),
+    /// the crossing of the wall is ill-conditioned (at θ = 0 on a vertical wall the exact surface touches the wall
+    /// tangentially, and a nearby one misses it), so the trace stops where the surface reaches the contact angle's
+    /// steepness and the residual is its distance from the wall; otherwise it stops at the wall and the residual is
+    /// the angle. Both have the same root.
+    fn stop_for(&self, theta: f64, z: f64) -> Stop {
+        if theta < GRAZING_RAD.min(0.5 * self.wall.angle(z)) {
+            Stop::Angle(theta)
+        } else {
+            Stop::Wall
+        }
+    }
+
+    /// from the apex (0, z0) with apex curvature b until the event of `stop`.
+    fn trace(&self, b: f64, z0: f64, stop: Stop, tol: f64, keep: bool) -> Result<Trace, NoContact> {
+        let mut y: State = [0.0, z0, 0.0, 0.0];
+        let mut s = 0.0;
+        // Steps resolve both the tank (1) and the capillary length 1/√|Bo| and the apex radius 1/|b|.
+        let scale = 1.0f64
+            .min(1.0 / self.bond.abs().sqrt())
+            .min(1.0 / b.abs().max(1e-300));
+        let mut h = 1e-3 * scale;
+        let mut points = Vec::new();
+        let push = |points: &mut Vec<Point>, y: &State, s: f64| {
+            if keep {
+                points.push(Point {
+                    r: y[0],
+                    z: y[1],
+                    psi: y[2],
+                    s,
+                })
+            }
+        };
+        push(&mut points, &y, s);
+        // The meridian is at most a few times the tank's size; 10⁶ steps means it has stalled.
+        for _ in 0..1_000_000 {
+            let (next, err) = self.step(b, z0, &y, h);
+            let scale_err = err / tol;
+            if scale_err > 1.0 {
+                h *= (0.9 * scale_err.powf(-0.2)).max(0.2);
+                continue;
+            }
+            if self.event(stop, &next) >= 0.0 {
+                let (hit, dh) = self.locate(b, z0, stop, &y, h);
+                push(&mut points, &hit, s + dh);
+                return self.finish(hit, s + dh, points);
+            }
+            if next[1] <= 0.0 {
+                return Err(NoContact::Bottom);
+            }
+            if next[1] >= self.wall.height {
+                return Err(NoContact::Top);
+            }
+            if next[0] <= 0.0 || next[2].abs() > 1.5 * std::f64::consts::PI {
+                return Err(NoContact::TurnsBack);
+            }
+            y = next;
+            s += h;
+            push(&mut points, &y, s);
+            h *= (0.9 * scale_err.max(1e-10).powf(-0.2)).min(4.0);
+            h = h.min(0.05);
+        }
+        Err(NoContact::TurnsBack)
+    }
+
+    fn finish(&self, hit: State, s: f64, points: Vec<Point>) -> Result<Trace, NoContact> {
+        if self.wall.angle(hit[1]).abs() < 1e-9 {
+            return Err(NoContact::Horizontal);
+        }
+        Ok(Trace {
+            contact: Point {
+                r: hit[0],
+                z: hit[1],
+                psi: hit[2],
+                s,
+            },
+            pocket: hit[3],
+            points,
+        })
+    }
+
+    /// The wall crossing inside a step of length h from y: the secant method on the step length, each trial one
+    /// Dormand–Prince step from y (so the crossing is as accurate as the steps).
+    fn locate(&self, b: f64, z0: f64, stop: Stop, y: &State, h: f64) -> (State, f64) {
+        let (mut lo, mut hi) = (0.0, h);
+        let (mut f_lo, mut f_hi) = (
+            self.event(stop, y),
+            self.event(stop, &self.step(b, z0, y, h).0),
+        );
+        let mut best = (self.step(b, z0, y, h).0, h);
+        for _ in 0..100 {
+            // Illinois-free regula falsi with a bisection guard.
+            let mut t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+            if !(t > lo && t < hi) {
+                t = 0.5 * (lo + hi);
+            }
+            let trial = self.step(b, z0, y, t).0;
+            let f = self.event(stop, &trial);
+            best = (trial, t);
+            if f.abs() < 1e-14 || hi - lo < 1e-15 {
+                break;
+            }
+            if f < 0.0 {
+                lo = t;
+                f_lo = f;
+            } else {
+                hi = t;
+                f_hi = f;
+                f_lo *= 0.5;
+            }
+        }
+        best
+    }
+
+    /// One Dormand–Prince 5(4) step: the fifth-order state and the norm of the embedded error.
+    fn step(&self, b: f64, z0: f64, y: &State, h: f64) -> (State, f64) {
+        let f = |y: &State| self.derivative(b, z0, y);
+        let add = |k: &[(&State, f64)]| {
+            let mut out = *y;
+            for (ki, c) in k {
+                for j in 0..4 {
+                    out[j] += h * c * ki[j];
+                }
+            }
+            out
+        };
+        let k1 = f(y);
+        let k2 = f(&add(&[(&k1, 1.0 / 5.0)]));
+        let k3 = f(&add(&[(&k1, 3.0 / 40.0), (&k2, 9.0 / 40.0)]));
+        let k4 = f(&add(&[
+            (&k1, 44.0 / 45.0),
+            (&k2, -56.0 / 15.0),
+            (&k3, 32.0 / 9.0),
+        ]));
+        let k5 = f(&add(&[
+            (&k1, 19372.0 / 6561.0),
+            (&k2, -25360.0 / 2187.0),
+            (&k3, 64448.0 / 6561.0),
+            (&k4, -212.0 / 729.0),
+        ]));
+        let k6 = f(&add(&[
+            (&k1, 9017.0 / 3168.0),
+            (&k2, -355.0 / 33.0),
+            (&k3, 46732.0 / 5247.0),
+            (&k4, 49.0 / 176.0),
+            (&k5, -5103.0 / 18656.0),
+        ]));
+        let fifth = add(&[
+            (&k1, 35.0 / 384.0),
+            (&k3, 500.0 / 1113.0),
+            (&k4, 125.0 / 192.0),
+            (&k5, -2187.0 / 6784.0),
+            (&k6, 11.0 / 84.0),
+        ]);
+        let k7 = f(&fifth);
+        // The difference of the fifth- and fourth-order weights.
+        let e = [
+            35.0 / 384.0 - 5179.0 / 57600.0,
+            0.0,
+            500.0 / 1113.0 - 7571.0 / 16695.0,
+            125.0 / 192.0 - 393.0 / 640.0,
+            -2187.0 / 6784.0 + 92097.0 / 339200.0,
+            11.0 / 84.0 - 187.0 / 2100.0,
+            -1.0 / 40.0,
+        ];
+        let ks = [&k1, &k2, &k3, &k4, &k5, &k6, &k7];
+        let mut err: f64 = 0.0;
+        // The pocket integral is an output, not a state the others depend on: its error is controlled through r, z.
+        for j in 0..3 {
+            let ej: f64 = ks.iter().zip(e).map(|(k, c)| c * k[j]).sum::<f64>() * h;
+            err = err.max(ej.abs() / (1.0 + y[j].abs()));
+        }
+        (fifth, err)
+    }
+
+    /// Residuals of the contact-angle and volume conditions at (b, z0).
+    fn residual(
+        &self,
+        theta: f64,
+        stop: Stop,
+        b: f64,
+        z0: f64,
+        tol: f64,
+    ) -> Result<([f64; 2], Point), NoContact> {
+        let trace = self.trace(b, z0, stop, tol, false)?;
+        let c = trace.contact;
+        let contact = match stop {
+            Stop::Wall => c.psi - (self.wall.angle(c.z) - theta),
+            Stop::Angle(_) => c.r - self.wall.radius(c.z),
+        };
+        let volume = self.wall.volume(c.z) - trace.pocket - self.volume;
+        Ok(([contact, volume / self.volume.max(1e-300)], c))
+    }
+
+    /// Newton's method by continuation in the contact angle from 90°.
+    fn solve(&self, theta: f64, tol: f64) -> Result<Solution, InputError> {
+        let flat_z = self.flat_height();
+        let (mut b, mut z0) = (0.0, flat_z);
+        // The flat surface is the exact equilibrium, at every Bo, for the contact angle that equals the wall's
+        // angle at the flat fill height (90° on a vertical wall).
+        let start = self.wall.angle(flat_z);
+        let mut last = None;
+        let stop = self.stop_for(theta, flat_z);
+        for k in 1..=CONTINUATION_STEPS {
+            let th = start + (theta - start) * k as f64 / CONTINUATION_STEPS as f64;
+            let (nb, nz, contact) = self.newton(th, self.stop_for(th, flat_z), b, z0, tol)?;
+            b = nb;
+            z0 = nz;
+            last = Some(contact);
+        }
+        let contact = last.expect("at least one continuation step");
+        Ok(Solution {
+            stop,
+            b,
+            z0,
+            contact_z: contact.z,
+            contact_r: contact.r,
+        })
+    }
+
+    fn newton(
+        &self,
+        theta: f64,
+        stop: Stop,
+        mut b: f64,
+        mut z0: f64,
+        tol: f64,
+    ) -> Result<(f64, f64, Point), InputError> {
+        let (mut f, mut contact) = self
+            .residual(theta, stop, b, z0, tol)
+            .map_err(|w| w.error(theta))?;
+        for _ in 0..NEWTON_ITERATIONS {
+            let norm = f[0].abs().max(f[1].abs());
+            if norm < 1e-11 {
+                return Ok((b, z0, contact));
+            }
+            // Finite-difference Jacobian (central), steps on the scale of the unknowns.
+            let db = 1e-6 * (1.0 + b.abs());
+            let dz = 1e-6;
+            let col =
+                |pb: f64, pz: f64, mb: f64, mz: f64, d: f64| -> Result<[f64; 2], InputError> {
+                    let p = self
+                        .residual(theta, stop, pb, pz, tol)
+                        .map_err(|w| w.error(theta))?
+                        .0;
+                    let m = self
+                        .residual(theta, stop, mb, mz, tol)
+                        .map_err(|w| w.error(theta))?
+                        .0;
+                    Ok([(p[0] - m[0]) / (2.0 * d), (p[1] - m[1]) / (2.0 * d)])
+                };
+            let jb = col(b + db, z0, b - db, z0, db)?;
+            let jz = col(b, z0 + dz, b, z0 - dz, dz)?;
+            let det = jb[0] * jz[1] - jz[0] * jb[1];
+            if !det.is_finite() || det == 0.0 {
+                break;
+            }
+            let step_b = (f[0] * jz[1] - jz[0] * f[1]) / det;
+            let step_z = (jb[0] * f[1] - f[0] * jb[1]) / det;
+            // Damped: halve the step until the residual falls (or the trace exists at all).
+            let mut lambda = 1.0;
+            let mut accepted = false;
+            for _ in 0..30 {
+                let (tb, tz) = (b - lambda * step_b, z0 - lambda * step_z);
+                if let Ok((tf, tc)) = self.residual(theta, stop, tb, tz, tol)
+                    && tf[0].abs().max(tf[1].abs()) < norm
+                {
+                    b = tb;
+                    z0 = tz;
+                    f = tf;
+                    contact = tc;
+                    accepted = true;
+                    break;
+                }
+                lambda *= 0.5;
+            }
+            if !accepted {
+                break;
+            }
+        }
+        if f[0].abs().max(f[1].abs()) < 1e-8 {
+            return Ok((b, z0, contact));
+        }
+        // Why: the trace at the last iterate, or no convergence at all.
+        match self.trace(b, z0, stop, tol, false) {
+            Err(why) => Err(why.error(theta)),
+            Ok(_) => Err(InputError::new(
+                "contact_angle_rad",
+                theta,
+                "gives no axisymmetric meniscus that the solver could find at this fill and Bond number",
+            )),
+        }
+    }
+
+    /// The flat surface's height for the volume (exact at θ = 90° on a wall that is vertical there).
+    fn flat_height(&self) -> f64 {
+        let (mut lo, mut hi) = (0.0, self.wall.height);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if self.wall.volume(mid) < self.volume {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+}
+
+#[cfg(test)]
+mod tests;

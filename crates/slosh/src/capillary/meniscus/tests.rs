@@ -1,0 +1,216 @@
+//! The meniscus against closed forms (the flat surface, the spherical cap of weightlessness, the plane-wall capillary
+//! rise at large Bo) and against a second, independent integration of Young–Laplace in the form z(r).
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use super::*;
+use crate::numeric::End;
+
+const WATER: (f64, f64) = (998.0, 0.0728);
+
+fn input(volume: f64, bond_for_unit_radius: f64, theta_deg: f64, radius: f64) -> MeniscusInput {
+    let (rho, sigma) = WATER;
+    MeniscusInput {
+        liquid_volume_m3: volume,
+        density_kg_m3: rho,
+        surface_tension_n_m: sigma,
+        accel_m_s2: bond_for_unit_radius * sigma / (rho * radius * radius),
+        contact_angle_rad: theta_deg.to_radians(),
+    }
+}
+
+fn cylinder(a: f64, length: f64) -> AxisymmetricTank {
+    AxisymmetricTank::cylinder(a, length, End::Flat, End::Flat).unwrap()
+}
+
+#[test]
+fn a_ninety_degree_contact_on_a_vertical_wall_is_flat_at_any_bond_number() {
+    let a = 0.5;
+    let tank = cylinder(a, 2.0);
+    let volume = PI * a * a * 0.7;
+    for bo in [-2.0, 0.0, 3.0, 100.0] {
+        let m = solve(&tank, &input(volume, bo, 90.0, a)).unwrap();
+        assert!(
+            m.apex_curvature_1_m.abs() < 1e-9,
+            "Bo {bo}: b = {}",
+            m.apex_curvature_1_m
+        );
+        assert!((m.apex_height_from_bottom_m - 0.7).abs() < 1e-10);
+        assert!((m.contact_height_from_bottom_m - 0.7).abs() < 1e-10);
+        assert!((m.contact_radius_m - a).abs() < 1e-12);
+    }
+}
+
+/// Bo = 0 in a cylinder of radius a: a spherical cap of radius a/cos θ; the gas between it and the contact plane is
+/// a spherical segment of height k = R − √(R² − a²), volume π k (3a² + k²)/6.
+#[test]
+fn weightless_cylinder_meniscus_is_the_spherical_cap() {
+    let a = 0.4;
+    let tank = cylinder(a, 2.0);
+    let volume = PI * a * a * 1.0;
+    for theta_deg in [0.0, 20.0, 45.0, 70.0, 110.0, 150.0] {
+        let theta: f64 = f64::to_radians(theta_deg);
+        let m = solve(&tank, &input(volume, 0.0, theta_deg, a)).unwrap();
+        let b_exact = theta.cos() / a;
+        assert!(
+            (m.apex_curvature_1_m - b_exact).abs() < 1e-8 / a,
+            "θ {theta_deg}: b {} vs {b_exact}",
+            m.apex_curvature_1_m
+        );
+        // Signed segment height (negative: the cap bulges up, θ > 90°).
+        let k = if theta.cos().abs() < 1e-12 {
+            0.0
+        } else {
+            let r = a / theta.cos();
+            r - r.signum() * (r * r - a * a).sqrt()
+        };
+        let z_c = (volume + PI * k * (3.0 * a * a + k * k) / 6.0) / (PI * a * a);
+        assert!(
+            (m.contact_height_from_bottom_m - z_c).abs() < 1e-9,
+            "θ {theta_deg}: z_c {} vs {z_c}",
+            m.contact_height_from_bottom_m
+        );
+        assert!((m.apex_height_from_bottom_m - (z_c - k)).abs() < 1e-9);
+        // The estimate bounds the true error, and is small.
+        let error = (m.contact_height_from_bottom_m - z_c)
+            .abs()
+            .max((m.apex_height_from_bottom_m - (z_c - k)).abs());
+        assert!(
+            error <= m.height_error_m,
+            "θ {theta_deg}: error {error} > estimate {}",
+            m.height_error_m
+        );
+        assert!(m.height_error_m < 1e-8);
+    }
+}
+
+/// Large Bo: away from the axis the surface is flat and at the wall it rises by the plane-wall capillary rise
+/// l_c √(2(1 − sin θ)), l_c = √(σ/ρa) (Landau & Lifshitz, *Fluid Mechanics* §61, problem 1), to first order in
+/// l_c/a (held within l_c/a here, at the solver's largest Bond numbers).
+#[test]
+fn large_bond_number_rise_at_the_wall_is_the_plane_wall_rise() {
+    let a = 1.0;
+    let tank = cylinder(a, 3.0);
+    for (bo, theta_deg) in [(100.0, 0.0), (100.0, 60.0), (64.0, 30.0)] {
+        let theta: f64 = f64::to_radians(theta_deg);
+        let m = solve(&tank, &input(PI * a * a, bo, theta_deg, a)).unwrap();
+        let l_c = a / f64::sqrt(bo);
+        let rise = m.contact_height_from_bottom_m - m.apex_height_from_bottom_m;
+        let plane = l_c * (2.0 * (1.0 - theta.sin())).sqrt();
+        // Seen: 0.45–0.53 l_c/a above the plane wall's rise (the wall's curvature in the azimuth).
+        assert!(
+            rise > plane && (rise / plane - 1.0) < l_c / a,
+            "Bo {bo}, θ {theta_deg}: rise {rise} vs plane wall {plane}"
+        );
+    }
+}
+
+/// Young–Laplace integrated a second way: in r, for z(r) with q = r sin ψ (q′ = r(2b + Bo(z − z₀)),
+/// z′ = (q/r)/√(1 − (q/r)²)), by classical fourth-order Runge–Kutta at a fixed step from a series start, on the
+/// solver's (b, z₀): it must arrive at the wall at the contact angle, and enclose the same volume.
+#[test]
+fn an_independent_integration_in_radius_reaches_the_wall_at_the_contact_angle() {
+    let a = 0.3;
+    let tank = cylinder(a, 1.0);
+    let volume = PI * a * a * 0.5;
+    for (bo, theta_deg) in [(10.0, 40.0), (0.5, 25.0), (-1.0, 70.0), (80.0, 120.0)] {
+        let m = solve(&tank, &input(volume, bo, theta_deg, a)).unwrap();
+        let (b, z0) = (m.apex_curvature_1_m * a, m.apex_height_from_bottom_m / a);
+        let f = |r: f64, y: [f64; 3]| -> [f64; 3] {
+            let (z, q) = (y[0], y[1]);
+            let sin = if r > 0.0 { q / r } else { 0.0 };
+            [
+                sin / (1.0 - sin * sin).sqrt(),
+                r * (2.0 * b + bo * (z - z0)),
+                2.0 * PI * r * z,
+            ]
+        };
+        let r0 = 1e-4;
+        let mut y = [z0 + 0.5 * b * r0 * r0, b * r0 * r0, PI * r0 * r0 * z0];
+        let n = 20_000;
+        let h = (1.0 - r0) / n as f64;
+        for i in 0..n {
+            let r = r0 + i as f64 * h;
+            let add = |y: [f64; 3], k: [f64; 3], c: f64| {
+                [y[0] + c * k[0], y[1] + c * k[1], y[2] + c * k[2]]
+            };
+            let k1 = f(r, y);
+            let k2 = f(r + 0.5 * h, add(y, k1, 0.5 * h));
+            let k3 = f(r + 0.5 * h, add(y, k2, 0.5 * h));
+            let k4 = f(r + h, add(y, k3, h));
+            for j in 0..3 {
+                y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+        }
+        let psi_wall = y[1].asin();
+        let want = FRAC_PI_2 - f64::to_radians(theta_deg);
+        assert!(
+            (psi_wall - want).abs() < 1e-7,
+            "Bo {bo}, θ {theta_deg}: ψ {psi_wall} vs {want}"
+        );
+        assert!((y[0] * a - m.contact_height_from_bottom_m).abs() < 1e-8);
+        // Liquid below the surface: ∫ 2π r z dr.
+        let liquid = y[2] * a.powi(3);
+        assert!(
+            (liquid / volume - 1.0).abs() < 1e-7,
+            "Bo {bo}, θ {theta_deg}: {liquid} vs {volume}"
+        );
+    }
+}
+
+/// Bo = 0 in a sphere: a spherical cap (constant curvature) meeting the sphere at the contact angle; the liquid is
+/// the sphere's volume below the contact plane less a spherical segment between the cap and that plane.
+#[test]
+fn weightless_sphere_meniscus_is_a_spherical_cap_at_the_contact_angle() {
+    let radius = 0.6;
+    let tank = AxisymmetricTank::sphere(radius).unwrap();
+    for (fill, theta_deg) in [(0.3, 30.0), (0.5, 60.0), (0.7, 100.0)] {
+        let volume = fill * tank.capacity_m3();
+        let m = solve(&tank, &input(volume, 0.0, theta_deg, radius)).unwrap();
+        let curvature = m.apex_curvature_1_m;
+        let centre = m.apex_height_from_bottom_m + 1.0 / curvature;
+        for p in &m.profile {
+            let d = (p.r_m.powi(2) + (p.z_from_bottom_m - centre).powi(2)).sqrt();
+            assert!(
+                (d * curvature.abs() - 1.0).abs() < 1e-8,
+                "fill {fill}: off the cap by {d}"
+            );
+        }
+        // The angle between the cap and the sphere at the contact circle, through the liquid.
+        let last = m.profile.last().unwrap();
+        let wall = last.r_m.atan2(radius - last.z_from_bottom_m); // the sphere's upward tangent
+        let theta = wall - last.slope_angle_rad;
+        assert!(
+            (theta - f64::to_radians(theta_deg)).abs() < 1e-8,
+            "θ {theta} vs {theta_deg}°"
+        );
+        let (z_c, r_c) = (m.contact_height_from_bottom_m, m.contact_radius_m);
+        let k = z_c - m.apex_height_from_bottom_m;
+        let below = PI * z_c * z_c * (3.0 * radius - z_c) / 3.0;
+        let liquid = below - PI * k * (3.0 * r_c * r_c + k * k) / 6.0;
+        assert!(
+            (liquid / volume - 1.0).abs() < 1e-9,
+            "fill {fill}: {liquid} vs {volume}"
+        );
+    }
+}
+
+#[test]
+fn refuses_where_no_spanning_meniscus_exists() {
+    let a = 1.0;
+    // Weightless, perfectly wetting, a shallow layer: the hemispherical cap would reach the bottom.
+    let shallow = solve(&cylinder(a, 2.0), &input(PI * a * a * 0.2, 0.0, 0.0, a)).unwrap_err();
+    assert!(shallow.to_string().contains("bottom"), "{shallow}");
+    // Weightless and perfectly wetting in a sphere: the gas is a bubble, no surface spans the tank.
+    let sphere = AxisymmetricTank::sphere(a).unwrap();
+    let bubble = solve(&sphere, &input(0.5 * sphere.capacity_m3(), 0.0, 0.0, a)).unwrap_err();
+    assert_eq!(bubble.field, "contact_angle_rad", "{bubble}");
+    // Bad inputs name their field.
+    let tank = cylinder(a, 2.0);
+    let bad = solve(&tank, &input(PI * a * a, 1.0, 200.0, a)).unwrap_err();
+    assert_eq!(bad.field, "contact_angle_rad");
+    let strong = solve(&tank, &input(PI * a * a, 150.0, 10.0, a)).unwrap_err();
+    assert_eq!(strong.field, "bond_number");
+    let full = solve(&tank, &input(tank.capacity_m3(), 1.0, 10.0, a)).unwrap_err();
+    assert_eq!(full.field, "liquid_volume_m3");
+}
