@@ -23,6 +23,7 @@ mod file;
 mod limits;
 mod maneuver;
 mod quantity;
+mod shape;
 mod tank;
 mod vehicle;
 
