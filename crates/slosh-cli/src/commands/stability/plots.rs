@@ -2,7 +2,7 @@
 //! real part, against mission time (burn times added end to end; coasts are not modelled), with a marker at each
 //! maneuver's ignition.
 
-use slosh::control::StabilitySweep;
+use slosh::control::{SloshPole, StabilityPoint, StabilitySweep};
 use slosh::mission::Mission;
 
 use crate::plot::{ALARM, Figure, MAX_POINTS, REFERENCE, Series, Style, decimate};
@@ -18,189 +18,217 @@ pub struct StabilityFigure {
 const TIME: &str = "burn time, burns end to end, coasts left out (s)";
 
 pub fn figures(mission: &Mission, result: &StabilitySweep) -> Vec<StabilityFigure> {
-    let points = &result.points;
-    // The time axis lays the burns end to end: a coast (months of cruise) is left out, so that the burns keep their
-    // width. coast_before[k]: the coast time before maneuver k.
-    let coast_before: Vec<f64> = result
-        .timeline
-        .maneuvers
-        .iter()
-        .scan(0.0, |coasted, summary| {
-            let before = *coasted;
-            if summary.kind == "coast" {
-                *coasted += summary.duration_s;
-            }
-            Some(before)
-        })
-        .collect();
-    let powered = |p: &slosh::control::StabilityPoint| p.mission_time_s - coast_before[p.maneuver];
-    let mark = |mut figure: Figure| {
-        for (k, summary) in result.timeline.maneuvers.iter().enumerate() {
+    let axis = TimeAxis::new(mission, result);
+    let mut out = pole_figures(mission, result);
+    out.push(damping_figure(&axis));
+    out.push(frequency_figure(&axis));
+    out.push(gain_margin_figure(&axis));
+    out.push(phase_margin_figure(&axis));
+    out.push(real_part_figure(&axis));
+    out
+}
+
+/// The time axis the figures after the poles share, and the curves they draw on it.
+struct TimeAxis<'a> {
+    mission: &'a Mission,
+    result: &'a StabilitySweep,
+    /// The coast time before each maneuver, s.
+    coast_before: Vec<f64>,
+    /// Every slosh mode met in the sweep, as (tank, n), sorted.
+    coordinates: Vec<(usize, usize)>,
+}
+
+impl<'a> TimeAxis<'a> {
+    fn new(mission: &'a Mission, result: &'a StabilitySweep) -> Self {
+        // The time axis lays the burns end to end: a coast (months of cruise) is left out, so that the burns keep
+        // their width.
+        let coast_before: Vec<f64> = result
+            .timeline
+            .maneuvers
+            .iter()
+            .scan(0.0, |coasted, summary| {
+                let before = *coasted;
+                if summary.kind == "coast" {
+                    *coasted += summary.duration_s;
+                }
+                Some(before)
+            })
+            .collect();
+        let mut coordinates: Vec<(usize, usize)> = result
+            .points
+            .iter()
+            .flat_map(|p| p.analysis.slosh.iter().map(|s| (s.tank, s.n)))
+            .collect();
+        coordinates.sort_unstable();
+        coordinates.dedup();
+        TimeAxis {
+            mission,
+            result,
+            coast_before,
+            coordinates,
+        }
+    }
+
+    fn powered(&self, p: &StabilityPoint) -> f64 {
+        p.mission_time_s - self.coast_before[p.maneuver]
+    }
+
+    /// A figure on this axis, with a marker at each burn's ignition.
+    fn figure(&self, title: &str, y_label: &str) -> Figure {
+        let mut figure = Figure::new(title, TIME, y_label);
+        for (k, summary) in self.result.timeline.maneuvers.iter().enumerate() {
             if summary.kind != "coast" {
                 figure = figure.with_marker(
-                    summary.start_mission_time_s - coast_before[k],
+                    summary.start_mission_time_s - self.coast_before[k],
                     summary.name.clone(),
                 );
             }
         }
         figure
-    };
-    let coordinates: Vec<(usize, usize)> = {
-        let mut list: Vec<(usize, usize)> = points
-            .iter()
-            .flat_map(|p| p.analysis.slosh.iter().map(|s| (s.tank, s.n)))
-            .collect();
-        list.sort_unstable();
-        list.dedup();
-        list
-    };
-    let label = |tank: usize, n: usize| format!("{} mode {n}", mission.tanks[tank].name);
-    let slosh_series = |value: &dyn Fn(&slosh::control::SloshPole) -> f64| {
-        coordinates
+    }
+
+    /// One series per slosh mode of `value` at every point, as markers.
+    fn slosh_series(&self, value: &dyn Fn(&SloshPole) -> f64) -> Vec<Series> {
+        let label = |tank: usize, n: usize| format!("{} mode {n}", self.mission.tanks[tank].name);
+        self.coordinates
             .iter()
             .map(|&(tank, n)| {
-                let curve: Vec<(f64, f64)> = points
+                let curve: Vec<(f64, f64)> = self
+                    .result
+                    .points
                     .iter()
                     .filter_map(|p| {
                         p.analysis
                             .slosh
                             .iter()
                             .find(|s| s.tank == tank && s.n == n)
-                            .map(|s| (powered(p), value(s)))
+                            .map(|s| (self.powered(p), value(s)))
                     })
                     .collect();
                 Series::new(label(tank, n), decimate(curve, MAX_POINTS), Style::Markers)
             })
-            .collect::<Vec<_>>()
-    };
-    let mut out = Vec::new();
-
-    out.extend(pole_figures(mission, result));
-
-    let mut damping = mark(Figure::new(
-        "Closed-loop damping ratio of each slosh mode",
-        TIME,
-        "damping ratio ζ",
-    ));
-    for series in slosh_series(&|s| s.damping_ratio) {
-        damping = damping.with_series(series);
+            .collect()
     }
-    if let (Some(first), Some(last)) = (points.first(), points.last()) {
-        damping = damping.with_series(
+
+    /// One curve over the mission, broken (a non-finite point) between maneuvers: a margin does not run on from one
+    /// burn's cut-off to the next one's ignition.
+    fn curve(&self, value: &dyn Fn(&StabilityPoint) -> Option<f64>) -> Vec<(f64, f64)> {
+        let mut out = Vec::new();
+        let mut previous = None;
+        for p in &self.result.points {
+            if let Some(v) = value(p) {
+                if previous.is_some_and(|k| k != p.maneuver) {
+                    out.push((self.powered(p), f64::NAN));
+                }
+                out.push((self.powered(p), v));
+                previous = Some(p.maneuver);
+            }
+        }
+        decimate(out, MAX_POINTS)
+    }
+
+    /// A dotted reference line at `y` over the whole axis; `None` with no points.
+    fn level(&self, label: String, y: f64) -> Option<Series> {
+        let points = &self.result.points;
+        let (first, last) = (points.first()?, points.last()?);
+        Some(
             Series::new(
-                format!("threshold {}", result.autopilot.damping_threshold),
-                vec![
-                    (powered(first), result.autopilot.damping_threshold),
-                    (powered(last), result.autopilot.damping_threshold),
-                ],
+                label,
+                vec![(self.powered(first), y), (self.powered(last), y)],
                 Style::Dotted,
             )
             .with_color(REFERENCE),
-        );
+        )
     }
-    out.push(StabilityFigure {
+}
+
+fn damping_figure(axis: &TimeAxis) -> StabilityFigure {
+    let mut damping = axis.figure(
+        "Closed-loop damping ratio of each slosh mode",
+        "damping ratio ζ",
+    );
+    for series in axis.slosh_series(&|s| s.damping_ratio) {
+        damping = damping.with_series(series);
+    }
+    let threshold = axis.result.autopilot.damping_threshold;
+    if let Some(level) = axis.level(format!("threshold {threshold}"), threshold) {
+        damping = damping.with_series(level);
+    }
+    StabilityFigure {
         stem: "02-slosh-damping".into(),
         caption: "Closed-loop damping ratio of each slosh mode (ζ = −Re λ/|λ|) against the flag threshold".into(),
         figure: damping,
-    });
+    }
+}
 
-    let mut frequency = mark(Figure::new(
-        "Closed-loop frequency of each slosh mode",
-        TIME,
-        "|λ| (rad/s)",
-    ));
-    for series in slosh_series(&|s| s.omega_rad_s) {
+fn frequency_figure(axis: &TimeAxis) -> StabilityFigure {
+    let mut frequency = axis.figure("Closed-loop frequency of each slosh mode", "|λ| (rad/s)");
+    for series in axis.slosh_series(&|s| s.omega_rad_s) {
         frequency = frequency.with_series(series);
     }
-    out.push(StabilityFigure {
+    StabilityFigure {
         stem: "03-slosh-frequency".into(),
         caption: "Closed-loop slosh frequencies |λ|: the in-phase mode of tanks at one height is moved by the loop, \
                   the others stay at the tank's ω_n"
             .into(),
         figure: frequency,
-    });
+    }
+}
 
-    // One curve over the mission, broken (a non-finite point) between maneuvers: a margin does not run on from one
-    // burn's cut-off to the next one's ignition.
-    let curve = |value: &dyn Fn(&slosh::control::StabilityPoint) -> Option<f64>| {
-        let mut out = Vec::new();
-        let mut previous = None;
-        for p in points {
-            if let Some(v) = value(p) {
-                if previous.is_some_and(|k| k != p.maneuver) {
-                    out.push((powered(p), f64::NAN));
-                }
-                out.push((powered(p), v));
-                previous = Some(p.maneuver);
-            }
-        }
-        decimate(out, MAX_POINTS)
-    };
-    let gain = mark(
-        Figure::new(
+fn gain_margin_figure(axis: &TimeAxis) -> StabilityFigure {
+    let gain = axis
+        .figure(
             "Smallest gain margin (loop broken at the actuator)",
-            TIME,
             "gain margin (dB)",
         )
         .with_series(Series::new(
             "closest to 0 dB",
-            curve(&|p| p.analysis.min_gain_margin_db.map(|c| c.margin)),
+            axis.curve(&|p| p.analysis.min_gain_margin_db.map(|c| c.margin)),
             Style::Line,
-        )),
-    );
-    out.push(StabilityFigure {
+        ));
+    StabilityFigure {
         stem: "04-gain-margin".into(),
         caption: "Smallest gain margin over all phase crossovers at each output time".into(),
         figure: gain,
-    });
-    let phase = mark(
-        Figure::new(
+    }
+}
+
+fn phase_margin_figure(axis: &TimeAxis) -> StabilityFigure {
+    let phase = axis
+        .figure(
             "Smallest phase margin (loop broken at the actuator)",
-            TIME,
             "phase margin (deg)",
         )
         .with_series(Series::new(
             "closest to 0 deg",
-            curve(&|p| p.analysis.min_phase_margin_deg.map(|c| c.margin)),
+            axis.curve(&|p| p.analysis.min_phase_margin_deg.map(|c| c.margin)),
             Style::Line,
-        )),
-    );
-    out.push(StabilityFigure {
+        ));
+    StabilityFigure {
         stem: "05-phase-margin".into(),
         caption: "Smallest phase margin over all gain crossovers at each output time".into(),
         figure: phase,
-    });
-    let real = mark(
-        Figure::new(
-            "Largest real part of a closed-loop pole",
-            TIME,
-            "max Re λ (1/s)",
-        )
+    }
+}
+
+fn real_part_figure(axis: &TimeAxis) -> StabilityFigure {
+    let mut real = axis
+        .figure("Largest real part of a closed-loop pole", "max Re λ (1/s)")
         .with_series(Series::new(
             "max Re λ",
-            curve(&|p| Some(p.analysis.max_real_part_1_s)),
+            axis.curve(&|p| Some(p.analysis.max_real_part_1_s)),
             Style::Line,
         ))
-        .with_y_include(0.0),
-    );
+        .with_y_include(0.0);
     // The stability boundary, drawn so that a curve above it reads as unstable at a glance.
-    let real = match (points.first(), points.last()) {
-        (Some(first), Some(last)) => real.with_series(
-            Series::new(
-                "Re λ = 0: above, unstable",
-                vec![(powered(first), 0.0), (powered(last), 0.0)],
-                Style::Dotted,
-            )
-            .with_color(REFERENCE),
-        ),
-        _ => real,
-    };
-    out.push(StabilityFigure {
+    if let Some(level) = axis.level("Re λ = 0: above, unstable".into(), 0.0) {
+        real = real.with_series(level);
+    }
+    StabilityFigure {
         stem: "06-max-real-part".into(),
         caption: "The largest real part of any closed-loop pole (above 0: unstable)".into(),
         figure: real,
-    });
-    out
+    }
 }
 
 /// The closed-loop poles in the upper half plane: the whole cloud, and the strip along the imaginary axis where the
