@@ -21,6 +21,7 @@
 //! changing curve shows that rounding as steps.
 
 mod draw;
+mod fast_lines;
 mod legend;
 
 use std::ops::Range;
@@ -225,7 +226,8 @@ pub fn png_bytes(figure: &Figure) -> Result<Vec<u8>, PlotError> {
     let fine = (width * PNG_SCALE, height * PNG_SCALE);
     let mut rgb = vec![0u8; fine.0 as usize * fine.1 as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut rgb, fine).into_drawing_area();
+        let root =
+            fast_lines::FastLines(BitMapBackend::with_buffer(&mut rgb, fine)).into_drawing_area();
         draw(&root, figure, PNG_SCALE)?;
     }
     let rgb = box_down(&rgb, fine.0 as usize, PNG_SCALE as usize);
