@@ -356,39 +356,44 @@ pub struct TimelineRecord<'a> {
     pub rows: Vec<RowRecord<'a>>,
 }
 
+impl<'a> RowRecord<'a> {
+    /// One row of `mission`'s flight, its names borrowed from the mission.
+    pub fn new(mission: &'a Mission, row: &super::timeline::TimelineRow) -> Self {
+        let tank = &mission.tanks[row.tank];
+        RowRecord {
+            maneuver: &mission.maneuvers[row.maneuver].name,
+            t_s: row.t_s,
+            mission_time_s: row.mission_time_s,
+            dv_m_s: row.dv_m_s,
+            vehicle_mass_kg: row.vehicle_mass_kg,
+            accel_m_s2: row.accel_m_s2,
+            tank: &tank.name,
+            role: tank.role,
+            liquid_mass_kg: row.liquid_mass_kg,
+            fill_height_m: row.depth_m,
+            bond_number: row.bond_number,
+            status: if row.model().is_some() {
+                "model"
+            } else {
+                "outside_model"
+            },
+            reason: row.outside().map(|why| why.reason()),
+            model: row.model().map(ModelRecord::new),
+        }
+    }
+}
+
 impl<'a> TimelineRecord<'a> {
+    /// The whole file in memory; the CLI streams the same bytes a block of rows at a time.
     pub fn new(mission: &'a Mission, timeline: &'a Timeline) -> Self {
-        let rows = timeline
-            .rows
-            .iter()
-            .map(|row| {
-                let tank = &mission.tanks[row.tank];
-                RowRecord {
-                    maneuver: &mission.maneuvers[row.maneuver].name,
-                    t_s: row.t_s,
-                    mission_time_s: row.mission_time_s,
-                    dv_m_s: row.dv_m_s,
-                    vehicle_mass_kg: row.vehicle_mass_kg,
-                    accel_m_s2: row.accel_m_s2,
-                    tank: &tank.name,
-                    role: tank.role,
-                    liquid_mass_kg: row.liquid_mass_kg,
-                    fill_height_m: row.depth_m,
-                    bond_number: row.bond_number,
-                    status: if row.model().is_some() {
-                        "model"
-                    } else {
-                        "outside_model"
-                    },
-                    reason: row.outside().map(|why| why.reason()),
-                    model: row.model().map(ModelRecord::new),
-                }
-            })
-            .collect();
         Self {
             inputs: InputsRecord::new(mission, timeline),
             conventions: CONVENTIONS,
-            rows,
+            rows: timeline
+                .rows
+                .iter()
+                .map(|row| RowRecord::new(mission, row))
+                .collect(),
         }
     }
 }

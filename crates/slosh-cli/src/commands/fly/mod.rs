@@ -3,9 +3,10 @@
 pub mod model_table;
 pub mod plots;
 pub mod report;
+pub mod timeline_json;
 
 use std::fs;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
 
 use serde::Serialize;
@@ -13,7 +14,7 @@ use slosh::control::{
     Autopilot, ControlError, Sampling, StabilityOptions, StabilitySweep, VehicleGeometry,
     sweep_flown_sampled,
 };
-use slosh::mission::output::{SummaryRecord, TimelineRecord, write_timeline_csv};
+use slosh::mission::output::{SummaryRecord, write_timeline_csv};
 use slosh::mission::{Mission, MissionError, Timeline, presets};
 use slosh::units::Dimension;
 
@@ -322,15 +323,14 @@ fn write_data(
     closed_loop: Option<&ClosedLoop>,
     timeline_json: bool,
 ) -> std::io::Result<()> {
-    let mut csv = BufWriter::new(fs::File::create(dir.join("timeline.csv"))?);
+    // Both tables are written in blocks of megabytes, straight to the file.
+    let mut csv = fs::File::create(dir.join("timeline.csv"))?;
     write_timeline_csv(mission, timeline, &mut csv)?;
-    csv.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+    csv.sync_all()?;
     if timeline_json {
-        outdir::write_json(
-            &dir.join("timeline.json"),
-            &TimelineRecord::new(mission, timeline),
-            false,
-        )?;
+        let mut json = fs::File::create(dir.join("timeline.json"))?;
+        timeline_json::write_timeline_json(mission, timeline, &mut json)?;
+        json.sync_all()?;
     }
     let mut flight = SummaryRecord::new(mission, timeline);
     let warnings: Vec<String> = timeline
