@@ -95,23 +95,24 @@ impl DrawingBackend for FastLines<'_> {
         style: &S,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         let color = style.color();
-        if style.stroke_width() > 1 && color.alpha != 0.0 {
-            if let Some(((x0, y0), (x1, y1), horizontal_sweep)) =
-                rectangle(from, to, style.stroke_width())
-            {
-                if horizontal_sweep {
-                    for x in x0..x1 {
-                        self.0.draw_line((x, y0), (x, y1), &color)?;
-                    }
-                } else {
-                    for y in y0..y1 {
-                        self.0.draw_line((x0, y), (x1, y), &color)?;
-                    }
-                }
-                return Ok(());
+        let fast = if style.stroke_width() > 1 && color.alpha != 0.0 {
+            rectangle(from, to, style.stroke_width())
+        } else {
+            None
+        };
+        let Some(((x0, y0), (x1, y1), horizontal_sweep)) = fast else {
+            return self.0.draw_line(from, to, style);
+        };
+        if horizontal_sweep {
+            for x in x0..x1 {
+                self.0.draw_line((x, y0), (x, y1), &color)?;
+            }
+        } else {
+            for y in y0..y1 {
+                self.0.draw_line((x0, y), (x1, y), &color)?;
             }
         }
-        self.0.draw_line(from, to, style)
+        Ok(())
     }
 
     fn draw_rect<S: BackendStyle>(
