@@ -25,9 +25,14 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
         ranges::TRANSFER_MAX_MODES,
         "poles and zeros of an N-mode transfer function cost N cubed",
     )?;
-    if let Some(out) = &args.out {
-        crate::input::output_dir("--out", out)?;
-    }
+    // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
+    let staged = match &args.out {
+        Some(out) => {
+            crate::input::output_dir("--out", out)?;
+            Some(crate::output::Staged::begin(out)?)
+        }
+        None => None,
+    };
     let (tank, model) = resolve_model(&args.tank, &args.point)?;
     let units = UnitSystem::parse(&args.units)?;
     let damping = modal_damping(args.zeta.as_deref(), &model)?;
@@ -94,9 +99,9 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
         ));
     }
     let csv = to_csv(&samples, model.modes.len());
-    match &args.out {
-        Some(out) => {
-            outdir::write_dir(out, |dir| {
+    match (&args.out, staged) {
+        (Some(out), Some(staged)) => {
+            outdir::write_dir(staged, |dir| {
                 outdir::write_text(&dir.join("response.csv"), &csv)?;
                 std::fs::create_dir_all(dir.join("plots"))?;
                 for (stem, figure) in response_figures(&samples, units) {
@@ -111,8 +116,8 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
                 samples.len()
             ));
         }
-        None if !args.json => std::io::stdout().lock().write_all(csv.as_bytes())?,
-        None => {}
+        _ if !args.json => std::io::stdout().lock().write_all(csv.as_bytes())?,
+        _ => {}
     }
     if args.json {
         #[derive(serde::Serialize)]

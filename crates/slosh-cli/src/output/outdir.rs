@@ -10,13 +10,13 @@ use serde::Serialize;
 use crate::input::CliError;
 use crate::output::Staged;
 
-/// Runs `fill` on a fresh staging directory and, if it succeeds, puts it in place of `out` whole
-/// ([`crate::output::Staged`]).
+/// Runs `fill` on the staging directory and, if it succeeds, puts it in place of the output directory whole
+/// ([`crate::output::Staged`]). The command begins `staged` before its work, so that an output directory slosh may
+/// not replace is refused first.
 pub fn write_dir(
-    out: &Path,
+    staged: Staged,
     fill: impl FnOnce(&Path) -> std::io::Result<()>,
 ) -> Result<(), CliError> {
-    let staged = Staged::begin(out)?;
     fill(staged.dir()).map_err(CliError::Output)?;
     staged.commit()?;
     Ok(())

@@ -208,3 +208,52 @@ fn a_directory_slosh_did_not_write_is_refused_before_any_work() {
     let _ = std::fs::remove_dir_all(dir.parent().unwrap().join("outdir-foreign-here"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every command with an output directory refuses, with exit 2 and the path, a `--out` that is a file, one under a
+/// file, and a directory slosh did not write, before its work: the foreign directory's refusal comes at once even
+/// for `stability` (which used to fly and analyse the whole mission first), and none leaves a staging directory.
+#[test]
+fn every_directory_command_checks_out_before_its_work() {
+    let dir = scratch("outdir-checks");
+    std::fs::write(dir.join("file"), "").unwrap();
+    std::fs::create_dir(dir.join("foreign")).unwrap();
+    std::fs::write(dir.join("foreign/notes.txt"), "mine").unwrap();
+    let tank = [
+        "--diameter",
+        "1m",
+        "--depth",
+        "1m",
+        "--accel",
+        "1g",
+        "--fluid",
+        "water",
+    ];
+    let commands: Vec<Vec<&str>> = vec![
+        vec!["fly", "--preset", "voyager-1973"],
+        // At a 10 ms step the analysis itself takes far longer than the bound below.
+        vec!["stability", "--preset", "voyager-1973", "--step", "10ms"],
+        [&["tf"][..], &tank].concat(),
+        [&["response"][..], &tank, &["--motion", "step:0.01g"]].concat(),
+    ];
+    for command in &commands {
+        for (out, says) in [
+            ("file", "is a file, not a directory"),
+            ("file/sub", "is a file, not a directory"),
+            ("foreign", "slosh did not write"),
+        ] {
+            let args = [&command[..], &["--out", out]].concat();
+            let started = std::time::Instant::now();
+            let output = slosh_in(&dir, &args);
+            refused(&output, &["--out", out, says]);
+            // Generous for a loaded machine.
+            assert!(
+                started.elapsed().as_secs_f64() < 5.0,
+                "{command:?} --out {out}: refused after {:?}",
+                started.elapsed()
+            );
+        }
+        assert_eq!(names(&dir), ["file", "foreign"], "{command:?}");
+        assert_eq!(names(&dir.join("foreign")), ["notes.txt"]);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

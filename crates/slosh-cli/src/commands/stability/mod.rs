@@ -55,13 +55,14 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
                 .into(),
         }));
     };
+    // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
+    let staged = Staged::begin(&args.out)?;
     let mut progress = Progress::new(0);
     progress.at(0, "flying and analysing");
     let result = analyse_mission(&mission, &autopilot, fly, &args.step)?;
     let figures = plots::figures(&mission, &result);
     progress.set_total(2 + figures.len() + 1);
     progress.at(1, "stability.csv, poles.csv, stability.json");
-    let staged = Staged::begin(&args.out)?;
     let summaries = summaries(&mission, &result);
     write_data(staged.dir(), &mission, &result, &summaries)?;
     for (f, figure) in figures.iter().enumerate() {

@@ -57,9 +57,14 @@ pub fn run(args: &TfArgs) -> Result<(), CliError> {
         ranges::TRANSFER_MAX_MODES,
         "poles and zeros of an N-mode transfer function cost N cubed",
     )?;
-    if let Some(out) = &args.out {
-        crate::input::output_dir("--out", out)?;
-    }
+    // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
+    let staged = match &args.out {
+        Some(out) => {
+            crate::input::output_dir("--out", out)?;
+            Some(crate::output::Staged::begin(out)?)
+        }
+        None => None,
+    };
     let (min_tol, max_tol) = ranges::TF_TOLERANCE;
     let tolerance = dimensionless("--tolerance", &args.tolerance)?;
     if !(min_tol..=max_tol).contains(&tolerance) {
@@ -98,8 +103,8 @@ pub fn run(args: &TfArgs) -> Result<(), CliError> {
         moment: RationalTf::new(&model, &damping, Reaction::Moment, excitation),
         units: units(excitation),
     };
-    if let Some(out) = &args.out {
-        outdir::write_dir(out, |dir| {
+    if let Some(staged) = staged {
+        outdir::write_dir(staged, |dir| {
             write_files(
                 dir,
                 &report,
