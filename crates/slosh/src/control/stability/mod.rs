@@ -36,7 +36,10 @@ use super::vehicle::PitchPlane;
 
 mod margins;
 mod slosh_poles;
+mod structured;
 mod sweep;
+#[cfg(test)]
+mod tests;
 
 pub use margins::loop_response;
 pub use sweep::{Sampling, sweep, sweep_flown, sweep_flown_sampled};
@@ -180,16 +183,76 @@ fn eigenvalues(m: DMatrix<f64>, context: &str) -> Result<Vec<Complex64>, Control
     Ok(schur.complex_eigenvalues().iter().copied().collect())
 }
 
-/// Poles, slosh damping and margins of `plane` under `autopilot`; `points_per_decade` sets the margin grid.
-pub fn analyse(
+/// The closed- and open-loop poles (every state's, unsorted) and the slosh poles, by the fast route.
+type Poles = (Vec<Complex64>, Vec<Complex64>, Vec<SloshPole>);
+
+/// tr A and tr A² of the leading `n` × `n` block of `a`.
+fn traces(a: &DMatrix<f64>, n: usize) -> (f64, f64) {
+    let trace = (0..n).map(|i| a[(i, i)]).sum();
+    let trace_sq = (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .map(|(i, j)| a[(i, j)] * a[(j, i)])
+        .sum();
+    (trace, trace_sq)
+}
+
+/// The structured route ([`structured`]); `None` where it cannot vouch for its result.
+fn fast_poles(
     plane: &PitchPlane,
     autopilot: &Autopilot,
-    points_per_decade: usize,
-) -> Result<Analysis, ControlError> {
-    let model = LoopModel::new(plane, autopilot)?;
-    let a_closed = model.a_closed();
+    model: &LoopModel,
+    a_closed: &DMatrix<f64>,
+) -> Option<Poles> {
+    let structure = structured::Structure::new(plane, autopilot);
+    let (trace, trace_sq) = traces(&model.a_open, model.n_core);
+    let mut open = structure.open_loop(trace, trace_sq)?;
+    open.extend(std::iter::repeat_n(
+        Complex64::new(0.0, 0.0),
+        model.open_loop_integrators(),
+    ));
+    let (trace, trace_sq) = traces(a_closed, a_closed.nrows());
+    let mut closed = structure.closed_loop(&open, trace, trace_sq)?;
+    sort_poles(&mut closed);
+    let mut shares = Vec::new();
+    for mu in slosh_poles::candidates(&closed, plane.slosh.len()) {
+        let mut share = Vec::with_capacity(plane.slosh.len());
+        structure.shares(mu, &mut share)?;
+        shares.push((mu, share));
+    }
+    let slosh = slosh_poles::assign(plane, shares);
+    Some((closed, open, slosh))
+}
+
+/// The dense route: nalgebra's real Schur form of A + BK and of the open loop's core, and inverse iteration for the
+/// eigenvectors. The reference for the fast route, and its fallback.
+fn dense_poles(
+    plane: &PitchPlane,
+    model: &LoopModel,
+    a_closed: &DMatrix<f64>,
+) -> Result<Poles, ControlError> {
     let mut closed = eigenvalues(a_closed.clone(), "closed loop")?;
-    // A verdict needs finite poles: with none, or an overflowed one, "max Re = -inf" would read as stable.
+    finite_poles(&closed)?;
+    sort_poles(&mut closed);
+    let core = model
+        .a_open
+        .view((0, 0), (model.n_core, model.n_core))
+        .into_owned();
+    let mut open = eigenvalues(core, "open loop")?;
+    open.extend(std::iter::repeat_n(
+        Complex64::new(0.0, 0.0),
+        model.open_loop_integrators(),
+    ));
+    let shares = slosh_poles::candidates(&closed, plane.slosh.len())
+        .filter_map(|mu| {
+            slosh_poles::dense_shares(plane, model, a_closed, mu).map(|share| (mu, share))
+        })
+        .collect();
+    let slosh = slosh_poles::assign(plane, shares);
+    Ok((closed, open, slosh))
+}
+
+/// A verdict needs finite poles: with none, or an overflowed one, "max Re = -inf" would read as stable.
+fn finite_poles(closed: &[Complex64]) -> Result<(), ControlError> {
     if closed.is_empty()
         || closed
             .iter()
@@ -202,23 +265,56 @@ pub fn analyse(
                     .into(),
         });
     }
-    let core = model
-        .a_open
-        .view((0, 0), (model.n_core, model.n_core))
-        .into_owned();
-    let mut open = eigenvalues(core, "open loop")?;
-    open.extend(std::iter::repeat_n(
-        Complex64::new(0.0, 0.0),
-        model.open_loop_integrators(),
-    ));
-    let order = |p: &Complex64, q: &Complex64| {
+    Ok(())
+}
+
+/// By imaginary part magnitude, then real part, then imaginary part.
+fn sort_poles(poles: &mut [Complex64]) {
+    poles.sort_by(|p, q| {
         p.im.abs()
             .total_cmp(&q.im.abs())
             .then(p.re.total_cmp(&q.re))
             .then(p.im.total_cmp(&q.im))
+    });
+}
+
+/// Which way [`analyse_by`] computes the poles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Route {
+    /// The structured route, with the dense one where it fails its checks.
+    Fast,
+    /// The dense route only: the tests' reference.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Dense,
+}
+
+/// Poles, slosh damping and margins of `plane` under `autopilot`; `points_per_decade` sets the margin grid.
+pub fn analyse(
+    plane: &PitchPlane,
+    autopilot: &Autopilot,
+    points_per_decade: usize,
+) -> Result<Analysis, ControlError> {
+    analyse_by(plane, autopilot, points_per_decade, Route::Fast)
+}
+
+fn analyse_by(
+    plane: &PitchPlane,
+    autopilot: &Autopilot,
+    points_per_decade: usize,
+    route: Route,
+) -> Result<Analysis, ControlError> {
+    let model = LoopModel::new(plane, autopilot)?;
+    let a_closed = model.a_closed();
+    let fast = match route {
+        Route::Fast => fast_poles(plane, autopilot, &model, &a_closed),
+        Route::Dense => None,
     };
-    closed.sort_by(order);
-    open.sort_by(order);
+    let (closed, mut open, slosh) = match fast {
+        Some(poles) => poles,
+        None => dense_poles(plane, &model, &a_closed)?,
+    };
+    finite_poles(&closed)?;
+    sort_poles(&mut open);
 
     let scale = closed.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let max_real_part_1_s = closed
@@ -226,7 +322,6 @@ pub fn analyse(
         .map(|z| z.re)
         .fold(f64::NEG_INFINITY, f64::max);
     let stable = max_real_part_1_s <= 1e-9 * (1.0 + scale);
-    let slosh = slosh_poles::slosh_poles(plane, &model, &a_closed, &closed);
     let (gain_crossovers, phase_crossovers) =
         margins::crossovers(&closed, &open, points_per_decade.max(2));
     let smallest = |list: &[Crossover]| {

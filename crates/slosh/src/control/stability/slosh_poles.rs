@@ -34,47 +34,52 @@ fn eigenvector(a: &DMatrix<f64>, mu: Complex64) -> Option<Vec<Complex64>> {
     Some(v.iter().copied().collect())
 }
 
-pub(super) fn slosh_poles(
+/// The candidates among `closed`: the oscillatory poles (Im > 0), and the real ones too if there are fewer
+/// oscillatory poles than the `n` slosh coordinates (an overdamped slosh mode).
+pub(super) fn candidates(closed: &[Complex64], n: usize) -> impl Iterator<Item = Complex64> + '_ {
+    let oscillatory = closed.iter().filter(|z| z.im > 0.0).count();
+    closed
+        .iter()
+        .copied()
+        .filter(move |z| z.im > 0.0 || (z.im == 0.0 && oscillatory < n))
+}
+
+/// The energy shares of the closed-loop pole `mu` from an eigenvector of the dense `a_closed` (the reference route).
+pub(super) fn dense_shares(
     plane: &PitchPlane,
     model: &LoopModel,
     a_closed: &DMatrix<f64>,
-    closed: &[Complex64],
-) -> Vec<SloshPole> {
+    mu: Complex64,
+) -> Option<Vec<f64>> {
+    let n = plane.slosh.len();
+    let rate = 0;
+    let v = eigenvector(a_closed, mu)?;
+    let mut energy = vec![0.0; n];
+    let rigid = plane.pitch_inertia_kg_m2 * v[rate].norm_sqr();
+    for (index, kind) in model.states.iter().enumerate() {
+        match *kind {
+            StateKind::SloshDisplacement { coordinate } => {
+                let s = &plane.slosh[coordinate];
+                energy[coordinate] += s.mass_kg * s.omega_rad_s.powi(2) * v[index].norm_sqr();
+            }
+            StateKind::SloshRate { coordinate } => {
+                energy[coordinate] += plane.slosh[coordinate].mass_kg * v[index].norm_sqr();
+            }
+            _ => {}
+        }
+    }
+    let total: f64 = energy.iter().sum::<f64>() + rigid;
+    if total > 0.0 {
+        energy.iter_mut().for_each(|e| *e /= total);
+    }
+    Some(energy)
+}
+
+/// Each slosh coordinate's closed-loop pole, from the candidates' energy `shares` (pole, share per coordinate).
+pub(super) fn assign(plane: &PitchPlane, mut shares: Vec<(Complex64, Vec<f64>)>) -> Vec<SloshPole> {
     let n = plane.slosh.len();
     if n == 0 {
         return Vec::new();
-    }
-    let rate = 0;
-    // (candidate pole, participation per coordinate)
-    let mut shares: Vec<(Complex64, Vec<f64>)> = Vec::new();
-    // Oscillatory poles first; real ones only if there are too few (an overdamped slosh mode).
-    let oscillatory = closed.iter().filter(|z| z.im > 0.0).count();
-    let candidates = closed
-        .iter()
-        .filter(|z| z.im > 0.0 || (z.im == 0.0 && oscillatory < n));
-    for &mu in candidates {
-        let Some(v) = eigenvector(a_closed, mu) else {
-            continue;
-        };
-        let mut energy = vec![0.0; n];
-        let rigid = plane.pitch_inertia_kg_m2 * v[rate].norm_sqr();
-        for (index, kind) in model.states.iter().enumerate() {
-            match *kind {
-                StateKind::SloshDisplacement { coordinate } => {
-                    let s = &plane.slosh[coordinate];
-                    energy[coordinate] += s.mass_kg * s.omega_rad_s.powi(2) * v[index].norm_sqr();
-                }
-                StateKind::SloshRate { coordinate } => {
-                    energy[coordinate] += plane.slosh[coordinate].mass_kg * v[index].norm_sqr();
-                }
-                _ => {}
-            }
-        }
-        let total: f64 = energy.iter().sum::<f64>() + rigid;
-        if total > 0.0 {
-            energy.iter_mut().for_each(|e| *e /= total);
-        }
-        shares.push((mu, energy));
     }
     // The slosh poles are the n oscillatory poles with the largest slosh share of their mechanical energy (real
     // poles only if there are too few oscillatory ones); the actuator, filter and rigid-body poles are the rest.

@@ -1,0 +1,375 @@
+//! The fast route: the loop's characteristic polynomial in the bordered form of the pitch plane, its roots by
+//! Aberth–Ehrlich iteration, and the eigenvectors' energy shares in closed form; O(n) per evaluation for n slosh
+//! coordinates instead of the O(n³) of a dense eigensolver.
+//!
+//! In the Laplace domain the second-order equations of [`crate::control::plant`] are Q(s) q = 0, q = (θ, u_1..u_n),
+//! δ = G(s) θ with G = (k_p + k_d s/(1 + τ s) + k_i/s)/(1 + t_a s) (rate filter τ and integral where present):
+//!
+//! ```text
+//! Q_00 = I s² − b_0 G          x_i = Q_0i = m_i ℓ_i s² − a m_i          b_0 = −T l_g
+//! y_i  = Q_i0 = m_i ℓ_i s² + a m_i G                                     (b_i = −m_i a)
+//! Q_ij = δ_ij m_i p_i(s) − (s²/M) m_i m_j,  p_i = s² + 2 ζ_i ω_i s + ω_i²
+//! ```
+//!
+//! The u block is diagonal plus rank one, so by the bordered determinant and Sherman–Morrison (Golub & Van Loan,
+//! *Matrix Computations*, 4th ed., §2.1.4) with r_i = 1/p_i, σ = Σ m_i r_i, A_1 = Σ m_i ℓ_i r_i, A_2 = Σ m_i ℓ_i² r_i:
+//!
+//! ```text
+//! det Q = Π m_i Π p_i · R,   R = (1 − s²σ/M)(Q_00 − S_xy) − (s²/M) S_x S_y,
+//! S_x = s² A_1 − a σ,  S_y = Σ y_i r_i,  S_xy = Σ x_i y_i r_i / m_i
+//! ```
+//!
+//! Multiplying the θ column by d(s) = (1 + t_a s)(1 + τ s)(s) (the factors present) makes Π p_i · R d a polynomial
+//! whose roots are the closed-loop eigenvalues (degree = states). The open loop (G = 0) is R = s² H with H of the
+//! same form (Q_00 → I, y_i → m_i ℓ_i); its eigenvalues are the roots of Π p_i · H (degree 2n) and the exact
+//! 0 (θ̇), −1/t_a, −1/τ of the core, and 0 for θ and ∫θ. Aberth–Ehrlich (Aberth, Math. Comp. 27 (1973) 339) needs
+//! only P'/P = Σ p_i'/p_i + R'/R; its seeds are the tanks' own poles (open loop) and the open-loop poles (closed
+//! loop), so it converges in a few sweeps. An eigenvector of Q(s) at a root follows from a 2×2 null vector (θ, m·u)
+//! and u_i = r_i ((s²/M) m·u − y_i θ/m_i).
+//!
+//! The route checks itself (every root converged and finite, Σ λ = tr A and Σ λ² = tr A²); a point that fails is
+//! handed to the dense route.
+
+use num_complex::Complex64;
+
+use crate::control::config::Autopilot;
+use crate::control::vehicle::PitchPlane;
+
+type C = Complex64;
+
+const ZERO: C = C::new(0.0, 0.0);
+const ONE: C = C::new(1.0, 0.0);
+
+/// Sweeps of Aberth's iteration before the route gives up (a few are typical from these seeds).
+const MAX_SWEEPS: usize = 80;
+
+/// The pitch plane's coefficients the characteristic function needs.
+pub(super) struct Structure {
+    /// m_i, kg.
+    m: Vec<f64>,
+    /// m_i ℓ_i, kg·m.
+    ml: Vec<f64>,
+    /// m_i ℓ_i², kg·m².
+    mll: Vec<f64>,
+    /// 2 ζ_i ω_i, 1/s.
+    c1: Vec<f64>,
+    /// ω_i², 1/s².
+    w2: Vec<f64>,
+    big_m: f64,
+    inertia: f64,
+    accel: f64,
+    /// b_0 = −T l_g, N·m/rad.
+    b0: f64,
+    lag_s: f64,
+    /// The rate filter's τ, if any.
+    tau_s: Option<f64>,
+    integral: bool,
+    kp: f64,
+    kd: f64,
+    ki: f64,
+}
+
+/// Value and derivative of the characteristic function's factor R (or R d), and the sums the eigenvectors need.
+struct Evaluation {
+    log_derivative: C,
+    value: C,
+}
+
+impl Structure {
+    pub(super) fn new(plane: &PitchPlane, autopilot: &Autopilot) -> Structure {
+        let s = &plane.slosh;
+        Structure {
+            m: s.iter().map(|c| c.mass_kg).collect(),
+            ml: s.iter().map(|c| c.mass_kg * c.above_cg_m).collect(),
+            mll: s.iter().map(|c| c.mass_kg * c.above_cg_m.powi(2)).collect(),
+            c1: s
+                .iter()
+                .map(|c| 2.0 * c.damping_ratio * c.omega_rad_s)
+                .collect(),
+            w2: s.iter().map(|c| c.omega_rad_s.powi(2)).collect(),
+            big_m: plane.mass_kg,
+            inertia: plane.pitch_inertia_kg_m2,
+            accel: plane.accel_m_s2(),
+            b0: -plane.thrust_n * plane.gimbal_below_cg_m,
+            lag_s: autopilot.actuator_lag_s,
+            tau_s: (autopilot.rate_filter_s > 0.0).then_some(autopilot.rate_filter_s),
+            integral: autopilot.ki_per_s != 0.0,
+            kp: autopilot.kp,
+            kd: autopilot.kd_s,
+            ki: autopilot.ki_per_s,
+        }
+    }
+
+    /// The closed loop's states: θ̇, θ, (u, u̇) per coordinate, δ, and θ̇_f and ∫θ where present.
+    pub(super) fn closed_degree(&self) -> usize {
+        2 * self.m.len() + 3 + usize::from(self.tau_s.is_some()) + usize::from(self.integral)
+    }
+
+    /// d(s) = (1 + t_a s)(1 + τ s)(s) and g(s) = d G, with their derivatives.
+    fn loop_factors(&self, s: C) -> (C, C, C, C) {
+        let (f, df) = match self.tau_s {
+            Some(tau) => (ONE + s * tau, C::new(tau, 0.0)),
+            None => (ONE, ZERO),
+        };
+        let (i, di) = if self.integral { (s, ONE) } else { (ONE, ZERO) };
+        let lag = ONE + s * self.lag_s;
+        let d = lag * f * i;
+        let dd = self.lag_s * f * i + lag * (df * i + f * di);
+        let ki = if self.integral { self.ki } else { 0.0 };
+        let core = f * self.kp + s * self.kd;
+        let g = core * i + f * ki;
+        let dg = (df * self.kp + self.kd) * i + core * di + df * ki;
+        (d, dd, g, dg)
+    }
+
+    /// P'/P at `s` for the closed loop (`closed`) or the open loop's H.
+    fn evaluate(&self, s: C, closed: bool) -> Evaluation {
+        let (mut sigma, mut a1, mut a2) = (ZERO, ZERO, ZERO);
+        let (mut dsigma, mut da1, mut da2) = (ZERO, ZERO, ZERO);
+        let mut log_p = ZERO;
+        let s2 = s * s;
+        for i in 0..self.m.len() {
+            let p = s2 + s * self.c1[i] + self.w2[i];
+            let dp = s * 2.0 + self.c1[i];
+            let r = p.inv();
+            let dr = -dp * r * r;
+            log_p += dp * r;
+            sigma += r * self.m[i];
+            a1 += r * self.ml[i];
+            a2 += r * self.mll[i];
+            dsigma += dr * self.m[i];
+            da1 += dr * self.ml[i];
+            da2 += dr * self.mll[i];
+        }
+        // e = s² d, g = d G, Q_00 = I e − b_0 g (closed); e = 1, g = 0, Q_00 = I (open, divided by s²).
+        let (e, de, g, dg) = if closed {
+            let (d, dd, g, dg) = self.loop_factors(s);
+            (s2 * d, s * 2.0 * d + s2 * dd, g, dg)
+        } else {
+            (ONE, ZERO, ZERO, ZERO)
+        };
+        let (a, m_inv) = (self.accel, 1.0 / self.big_m);
+        let q00 = e * self.inertia - g * self.b0;
+        let dq00 = de * self.inertia - dg * self.b0;
+        let sx = s2 * a1 - sigma * a;
+        let dsx = s * 2.0 * a1 + s2 * da1 - dsigma * a;
+        let sy = e * a1 + g * sigma * a;
+        let dsy = de * a1 + e * da1 + (dg * sigma + g * dsigma) * a;
+        let sxy = s2 * e * a2 + g * sx * a - e * a1 * a;
+        let dsxy = (s * 2.0 * e + s2 * de) * a2 + s2 * e * da2 + (dg * sx + g * dsx) * a
+            - (de * a1 + e * da1) * a;
+        let sigma0 = s2 * sigma * m_inv;
+        let dsigma0 = (s * 2.0 * sigma + s2 * dsigma) * m_inv;
+        let t = q00 - sxy;
+        let dt = dq00 - dsxy;
+        let value = (ONE - sigma0) * t - s2 * sx * sy * m_inv;
+        let derivative = -dsigma0 * t + (ONE - sigma0) * dt
+            - (s * 2.0 * sx * sy + s2 * (dsx * sy + sx * dsy)) * m_inv;
+        Evaluation {
+            log_derivative: log_p + derivative / value,
+            value,
+        }
+    }
+
+    /// The open-loop poles: the roots of Π p_i H, and the core's exact ones (0, −1/t_a, −1/τ); the caller adds θ's
+    /// and ∫θ's zeros. `None` if the iteration fails its checks.
+    pub(super) fn open_loop(&self, trace: f64, trace_sq: f64) -> Option<Vec<C>> {
+        let mut seeds = Vec::with_capacity(2 * self.m.len() + 3);
+        for i in 0..self.m.len() {
+            // The tank's own poles, held fixed: −ζω ± jω√(1 − ζ²) (real pair when overdamped).
+            let half = 0.5 * self.c1[i];
+            let disc = C::new(half * half - self.w2[i], 0.0).sqrt();
+            seeds.push(-disc - half);
+            seeds.push(disc - half);
+        }
+        let mut roots = aberth(seeds, |s| self.evaluate(s, false))?;
+        roots.push(ZERO);
+        roots.push(C::new(-1.0 / self.lag_s, 0.0));
+        if let Some(tau) = self.tau_s {
+            roots.push(C::new(-1.0 / tau, 0.0));
+        }
+        verified(roots, trace, trace_sq)
+    }
+
+    /// The closed-loop poles, seeded with the open loop's `open` (every state's).
+    pub(super) fn closed_loop(&self, open: &[C], trace: f64, trace_sq: f64) -> Option<Vec<C>> {
+        if open.len() != self.closed_degree() {
+            return None;
+        }
+        let roots = aberth(open.to_vec(), |s| self.evaluate(s, true))?;
+        verified(roots, trace, trace_sq)
+    }
+
+    /// The share of each slosh coordinate in the energy of the closed-loop eigenvector at the root `s`, against
+    /// the rigid I|θ̇|²: m_i (|u̇_i|² + ω_i² |u_i|²) / total. `None` where the vector is not finite.
+    pub(super) fn shares(&self, s: C, out: &mut Vec<f64>) -> Option<()> {
+        let n = self.m.len();
+        let s2 = s * s;
+        let s_abs2 = s.norm_sqr();
+        out.clear();
+        // A root on a tank's own pole (p_i = 0 to rounding) that two or more coordinates share (identical tanks):
+        // the loop cannot move it, so its eigenvectors leave θ at rest and satisfy m·u = 0 and x·u = 0 over those
+        // coordinates J. With |J| = 2 that fixes u = (m_b, −m_a); with more the eigenspace has several dimensions
+        // and which vector is "the" eigenvector is arbitrary (the dense route's too), so the energy is spread
+        // evenly over J: then each coordinate of J still gets one of the poles there or one the loop moved.
+        let shared: Vec<usize> = (0..n)
+            .filter(|&i| {
+                let p = s2 + s * self.c1[i] + self.w2[i];
+                p.norm() <= 1e-10 * (s_abs2 + self.w2[i])
+            })
+            .collect();
+        if shared.len() < 2 {
+            return self.shares_bordered(s, out);
+        }
+        out.resize(n, 0.0);
+        if let [a, b] = shared[..] {
+            out[a] = self.m[a] * self.m[b].powi(2) * (s_abs2 + self.w2[a]);
+            out[b] = self.m[b] * self.m[a].powi(2) * (s_abs2 + self.w2[b]);
+        } else {
+            shared.iter().for_each(|&j| out[j] = 1.0);
+        }
+        let total: f64 = out.iter().sum();
+        out.iter_mut().for_each(|e| *e /= total);
+        (total.is_finite() && total > 0.0).then_some(())
+    }
+
+    /// [`Structure::shares`] off the tanks' own poles: the eigenvector from the 2×2 null vector (θ/d, m·u).
+    fn shares_bordered(&self, s: C, out: &mut Vec<f64>) -> Option<()> {
+        let n = self.m.len();
+        let s2 = s * s;
+        let (mut sigma, mut a1, mut a2) = (ZERO, ZERO, ZERO);
+        for i in 0..n {
+            let r = (s2 + s * self.c1[i] + self.w2[i]).inv();
+            sigma += r * self.m[i];
+            a1 += r * self.ml[i];
+            a2 += r * self.mll[i];
+        }
+        let (d, _, g, _) = self.loop_factors(s);
+        let (a, m_inv) = (self.accel, 1.0 / self.big_m);
+        let e = s2 * d;
+        let sx = s2 * a1 - sigma * a;
+        let sy = e * a1 + g * sigma * a;
+        let sxy = s2 * e * a2 + g * sx * a - e * a1 * a;
+        let t = e * self.inertia - g * self.b0 - sxy;
+        // Either row of the singular 2×2 system gives the null vector; the larger is the better conditioned.
+        let row1 = (ONE - s2 * sigma * m_inv, -sy);
+        let row2 = (s2 * sx * m_inv, -t);
+        let norm = |(p, q): (C, C)| p.norm_sqr() + q.norm_sqr();
+        let (theta_d, mu) = if norm(row1) >= norm(row2) { row1 } else { row2 };
+        let theta = theta_d * d;
+        out.clear();
+        let s_abs2 = s.norm_sqr();
+        let mut total = self.inertia * s_abs2 * theta.norm_sqr();
+        for i in 0..n {
+            let r = (s2 + s * self.c1[i] + self.w2[i]).inv();
+            let y = e * self.ml[i] + g * self.m[i] * a;
+            let u = r * (s2 * mu * m_inv - y * theta_d / self.m[i]);
+            let energy = self.m[i] * u.norm_sqr() * (s_abs2 + self.w2[i]);
+            total += energy;
+            out.push(energy);
+        }
+        if !(total.is_finite() && total > 0.0) {
+            return None;
+        }
+        out.iter_mut().for_each(|e| *e /= total);
+        Some(())
+    }
+}
+
+/// All roots of the polynomial whose P'/P `eval` gives, from `seeds` (one per root), by Aberth–Ehrlich in place
+/// (each root's update uses the others' newest values). `None` if it does not converge or meets a non-finite value.
+fn aberth(mut z: Vec<C>, eval: impl Fn(C) -> Evaluation) -> Option<Vec<C>> {
+    let n = z.len();
+    if n == 0 {
+        return Some(z);
+    }
+    // Equal seeds (identical tanks, the repeated zeros) would divide by zero: spread them a hair apart.
+    let spread: f64 = z.iter().map(|w| w.norm()).fold(0.0, f64::max).max(1.0);
+    for k in 0..n {
+        let angle = 0.7 + 2.399_963 * k as f64;
+        z[k] += C::from_polar(1e-6 * spread, angle);
+    }
+    let mut done = vec![false; n];
+    let mut last_step = vec![f64::INFINITY; n];
+    for _ in 0..MAX_SWEEPS {
+        let mut all_done = true;
+        for k in 0..n {
+            if done[k] {
+                continue;
+            }
+            let evaluation = eval(z[k]);
+            if evaluation.value == ZERO {
+                done[k] = true;
+                continue;
+            }
+            let newton = evaluation.log_derivative.inv();
+            let repulsion: C = (0..n)
+                .filter(|&j| j != k)
+                .map(|j| (z[k] - z[j]).inv())
+                .sum();
+            let step = newton / (ONE - newton * repulsion);
+            if !(step.re.is_finite() && step.im.is_finite()) {
+                // Landed on a tank's own pole after converging to it (the out-of-phase mode of identical tanks,
+                // which the loop cannot move): that is the root.
+                if last_step[k] <= 1e-8 * (1.0 + z[k].norm()) {
+                    done[k] = true;
+                    continue;
+                }
+                return None;
+            }
+            z[k] -= step;
+            last_step[k] = step.norm();
+            if step.norm() <= 4.0 * f64::EPSILON * z[k].norm() {
+                done[k] = true;
+            } else {
+                all_done = false;
+            }
+        }
+        if all_done {
+            return Some(z);
+        }
+    }
+    None
+}
+
+/// Real roots exactly real and complex ones in exact conjugate pairs (the polynomial is real), then the trace
+/// checks: Σ λ = tr A and Σ λ² = tr A², relative to Σ|λ| and Σ|λ|².
+fn verified(mut z: Vec<C>, trace: f64, trace_sq: f64) -> Option<Vec<C>> {
+    let n = z.len();
+    let mut paired = vec![false; n];
+    for k in 0..n {
+        if paired[k] {
+            continue;
+        }
+        paired[k] = true;
+        let tolerance = 1e-9 * (1.0 + z[k].norm());
+        if z[k].im.abs() <= tolerance {
+            z[k].im = 0.0;
+            continue;
+        }
+        let target = z[k].conj();
+        let partner = (0..n)
+            .filter(|&j| !paired[j])
+            .min_by(|&i, &j| (z[i] - target).norm().total_cmp(&(z[j] - target).norm()))?;
+        if (z[partner] - target).norm() > 1e-6 * (1.0 + z[k].norm()) {
+            return None;
+        }
+        paired[partner] = true;
+        let mean = 0.5 * (z[k] + z[partner].conj());
+        z[k] = mean;
+        z[partner] = mean.conj();
+    }
+    let sum: C = z.iter().sum();
+    let sum_sq: C = z.iter().map(|w| w * w).sum();
+    let scale: f64 = z.iter().map(|w| w.norm()).sum();
+    let scale_sq: f64 = z.iter().map(|w| w.norm_sqr()).sum();
+    let finite = z.iter().all(|w| w.re.is_finite() && w.im.is_finite());
+    let ok = finite
+        && (sum.re - trace).abs() <= 1e-9 * (1.0 + scale)
+        && (sum_sq.re - trace_sq).abs() <= 1e-9 * (1.0 + scale_sq);
+    #[cfg(test)]
+    if !ok {
+        eprintln!("checks: {sum} vs {trace}, {sum_sq} vs {trace_sq}, scale {scale}");
+    }
+    ok.then_some(z)
+}
