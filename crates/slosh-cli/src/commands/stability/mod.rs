@@ -9,8 +9,8 @@ use std::path::Path;
 
 use serde::Serialize;
 use slosh::control::{
-    Autopilot, ControlError, StabilityOptions, StabilityPoint, StabilitySweep, VehicleGeometry,
-    sweep,
+    Autopilot, ControlError, Sampling, StabilityOptions, StabilityPoint, StabilitySweep,
+    VehicleGeometry, sweep_flown_sampled,
 };
 use slosh::mission::{FlyOptions, Mission, MissionError};
 
@@ -58,10 +58,10 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
     // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
     let staged = Staged::begin(&args.out)?;
     let mut progress = Progress::new(0);
-    progress.at(0, "flying and analysing");
-    let result = analyse_mission(&mission, &autopilot, fly, &args.step)?;
+    progress.at(0, "flying");
+    let result = analyse_mission(&mission, &autopilot, fly, &args.step, &mut progress)?;
     let figures = plots::figures(&mission, &result);
-    progress.set_total(2 + figures.len() + 1);
+    progress.phase(2 + figures.len() + 1);
     progress.at(1, "stability.csv, poles.csv, stability.json");
     let summaries = summaries(&mission, &result);
     write_data(staged.dir(), &mission, &result, &summaries)?;
@@ -191,18 +191,40 @@ fn worst_damping(s: &ManeuverStability) -> String {
 
 /// The closed-loop sweep of a mission with its autopilot, errors as one line: a flyer option is blamed on `--step`,
 /// a missing position or a plant that cannot be built on the mission file.
+/// Flies `mission` and analyses the closed loop at every output time, moving `progress` per point (with the time
+/// left) as the workers finish them.
 pub fn analyse_mission(
     mission: &Mission,
     autopilot: &Autopilot,
     fly: FlyOptions,
     step_text: &str,
+    progress: &mut Progress,
 ) -> Result<StabilitySweep, CliError> {
     let geometry = VehicleGeometry::from_mission(mission).map_err(CliError::Mission)?;
-    let options = StabilityOptions {
-        fly,
-        ..StabilityOptions::default()
+    let timeline = slosh::mission::fly(mission, &fly)
+        .map_err(|e| control_error(mission, ControlError::Mission(e), step_text))?;
+    progress.phase(0);
+    progress.at(0, "closed loop");
+    let bar = std::sync::Mutex::new(progress);
+    let tick = |done: usize, total: usize| {
+        if let Ok(mut bar) = bar.lock() {
+            bar.set_total(total);
+            bar.at(done, "closed loop");
+        }
     };
-    sweep(mission, &geometry, autopilot, &options).map_err(|e| control_error(mission, e, step_text))
+    let sampling = Sampling {
+        stride: 1,
+        progress: Some(&tick),
+    };
+    sweep_flown_sampled(
+        mission,
+        &geometry,
+        autopilot,
+        timeline,
+        StabilityOptions::default().points_per_decade,
+        &sampling,
+    )
+    .map_err(|e| control_error(mission, e, step_text))
 }
 
 fn control_error(mission: &Mission, error: ControlError, step_text: &str) -> CliError {

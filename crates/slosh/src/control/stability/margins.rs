@@ -58,8 +58,9 @@ pub(super) fn crossovers(
 
     let mut gain = Vec::new();
     let mut phase = Vec::new();
-    let log_gain = |l: Complex64| l.norm().ln();
-    let sine = |l: Complex64| l.im / l.norm();
+    // ln|L| = ½ ln|L|² and sin arg L = Im L/|L|, without hypot's care for overflow (|L|² stays far inside f64).
+    let log_gain = |l: Complex64| 0.5 * l.norm_sqr().ln();
+    let sine = |l: Complex64| l.im / l.norm_sqr().sqrt();
     for i in 0..grid.len().saturating_sub(1) {
         let (w0, w1) = (grid[i], grid[i + 1]);
         let (l0, l1) = (values[i], values[i + 1]);

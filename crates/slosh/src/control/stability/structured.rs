@@ -171,8 +171,8 @@ impl Structure {
         }
     }
 
-    /// The open-loop poles: the roots of Π p_i H, and the core's exact ones (0, −1/t_a, −1/τ); the caller adds θ's
-    /// and ∫θ's zeros. `None` if the iteration fails its checks.
+    /// The open-loop poles: the roots of Π p_i H (first, 2n of them), and the core's exact ones (0, −1/t_a, −1/τ);
+    /// the caller adds θ's and ∫θ's zeros. `None` if the iteration fails its checks.
     pub(super) fn open_loop(&self, trace: f64, trace_sq: f64) -> Option<Vec<C>> {
         let mut seeds = Vec::with_capacity(2 * self.m.len() + 3);
         for i in 0..self.m.len() {
@@ -191,7 +191,8 @@ impl Structure {
         verified(roots, trace, trace_sq)
     }
 
-    /// The closed-loop poles, seeded with the open loop's `open` (every state's).
+    /// The closed-loop poles, seeded with the open loop's `open` (every state's: the loop moves the slosh poles
+    /// little; the rigid ones start from 0, −1/t_a, −1/τ).
     pub(super) fn closed_loop(&self, open: &[C], trace: f64, trace_sq: f64) -> Option<Vec<C>> {
         if open.len() != self.closed_degree() {
             return None;
@@ -319,7 +320,9 @@ fn aberth(mut z: Vec<C>, eval: impl Fn(C) -> Evaluation) -> Option<Vec<C>> {
             }
             z[k] -= step;
             last_step[k] = step.norm();
-            if step.norm() <= 4.0 * f64::EPSILON * z[k].norm() {
+            // Convergence is cubic for a simple root: after a step of 1e-14 |z| the next would be far below
+            // rounding. (A cluster of nearly equal roots converges linearly, to about the step.)
+            if last_step[k] <= 1e-14 * z[k].norm() {
                 done[k] = true;
             } else {
                 all_done = false;
@@ -348,9 +351,11 @@ fn verified(mut z: Vec<C>, trace: f64, trace_sq: f64) -> Option<Vec<C>> {
             continue;
         }
         let target = z[k].conj();
-        let partner = (0..n)
-            .filter(|&j| !paired[j])
-            .min_by(|&i, &j| (z[i] - target).norm().total_cmp(&(z[j] - target).norm()))?;
+        let partner = (0..n).filter(|&j| !paired[j]).min_by(|&i, &j| {
+            (z[i] - target)
+                .norm_sqr()
+                .total_cmp(&(z[j] - target).norm_sqr())
+        })?;
         if (z[partner] - target).norm() > 1e-6 * (1.0 + z[k].norm()) {
             return None;
         }
@@ -367,9 +372,5 @@ fn verified(mut z: Vec<C>, trace: f64, trace_sq: f64) -> Option<Vec<C>> {
     let ok = finite
         && (sum.re - trace).abs() <= 1e-9 * (1.0 + scale)
         && (sum_sq.re - trace_sq).abs() <= 1e-9 * (1.0 + scale_sq);
-    #[cfg(test)]
-    if !ok {
-        eprintln!("checks: {sum} vs {trace}, {sum_sq} vs {trace_sq}, scale {scale}");
-    }
     ok.then_some(z)
 }
