@@ -1,12 +1,20 @@
 //! Closed-loop stability at one frozen time ([`analyse`]) and over a flown mission ([`sweep`]).
 //!
 //! Per output time:
-//! - closed-loop poles: the eigenvalues of A + BK (Francis QR via nalgebra's real Schur form, iterations capped);
+//! - closed- and open-loop poles by the structured route (`structured`): the characteristic polynomial in the
+//!   bordered form of the pitch plane (each slosh coordinate couples to the rigid body and, through the vehicle's
+//!   momentum, a rank-one term, so one evaluation of P'/P is O(n) for n coordinates), its roots by Aberth–Ehrlich
+//!   iteration seeded with the tanks' own poles (open loop) and the open-loop poles (closed loop), checked by
+//!   Σ λ = tr A and Σ λ² = tr A². A point that fails a check goes to the dense route: the eigenvalues of A + BK and
+//!   of the open loop's core by Francis QR (nalgebra's real Schur form, iterations capped), and eigenvectors by
+//!   inverse iteration; the tests hold the two routes to 1e-9 (1 + |λ|) on every preset;
 //! - each slosh mode's closed-loop damping: every closed-loop pole is given the slosh coordinate that holds the largest
 //!   share of its energy m_i(|u̇_i|² + ω_i²|u_i|²) (against the rigid I|θ̇|²), one pole per coordinate, largest
-//!   shares first, among the n oscillatory poles with the largest slosh share in all; ζ = −Re λ/|λ|. The eigenvectors come from inverse iteration on the computed eigenvalue. Two
-//!   identical tanks at the same height have one in-phase mode that the loop moves and one out-of-phase mode it
-//!   cannot (its damping stays the passive ζ); which tank's name each gets is arbitrary, the pair of values is not;
+//!   shares first, among the n oscillatory poles with the largest slosh share in all; ζ = −Re λ/|λ|. The
+//!   eigenvector at a pole is in closed form from the same bordered system. Two identical tanks at the same height
+//!   have one in-phase mode that the loop moves and one out-of-phase mode it cannot (its damping stays the passive
+//!   ζ, and its eigenvector is exactly out of phase); which tank's name each gets is arbitrary, the pair of values
+//!   is not;
 //! - gain and phase margins with the loop broken at the actuator input: L(jω) = Π(jω − μ_i)/Π(jω − λ_i) − 1 by the
 //!   return-difference identity (μ closed-loop, λ open-loop eigenvalues; the open loop's are those of the core of
 //!   [`super::plant`] and exact zeros for θ and ∫θ, so the integrators' Jordan block never meets the QR iteration). A
@@ -16,11 +24,14 @@
 //!   negative) give gain margins −20 log₁₀|L| dB (negative where the loop tolerates a gain reduction only). The
 //!   smallest margins are those closest to 0.
 //!
-//! Here: the types and one frozen time ([`analyse`]); [`sweep`] (the mission), `slosh_poles` (which pole is whose),
-//! `margins` (the crossovers).
+//! Here: the types and one frozen time ([`analyse`]); [`sweep`] (the mission), `structured` (the fast route),
+//! `slosh_poles` (which pole is whose), `margins` (the crossovers).
 //!
-//! The sweep flies the mission, builds the pitch plane at every output time and analyses the points on all cores;
-//! one point allocates its matrices once, and the frequency loop allocates nothing.
+//! The sweep flies the mission, builds the pitch plane at every output time and analyses the points on all cores.
+//! Cost at 3 modes per tank (28 states, voyager-1973): about 1.6 million instructions a point, 4.1 times the 1-mode
+//! point's, against 5.0 million (10 times) for the dense route; most of it is Aberth's evaluations, slowed by the
+//! clusters of nearly equal poles that identical tanks give (they converge linearly). A workspace kept per thread
+//! would save little: the route allocates a few vectors of n entries, not matrices.
 
 use nalgebra::DMatrix;
 use nalgebra::linalg::Schur;

@@ -286,9 +286,9 @@ fn aberth(mut z: Vec<C>, eval: impl Fn(C) -> Evaluation) -> Option<Vec<C>> {
     }
     // Equal seeds (identical tanks, the repeated zeros) would divide by zero: spread them a hair apart.
     let spread: f64 = z.iter().map(|w| w.norm()).fold(0.0, f64::max).max(1.0);
-    for k in 0..n {
+    for (k, w) in z.iter_mut().enumerate() {
         let angle = 0.7 + 2.399_963 * k as f64;
-        z[k] += C::from_polar(1e-6 * spread, angle);
+        *w += C::from_polar(1e-6 * spread, angle);
     }
     let mut done = vec![false; n];
     let mut last_step = vec![f64::INFINITY; n];
