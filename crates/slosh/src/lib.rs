@@ -29,6 +29,7 @@ pub mod bessel;
 pub mod capillary;
 pub mod control;
 pub mod damping;
+pub mod dispersions;
 pub mod error;
 pub mod export;
 pub mod fluid;

@@ -46,6 +46,11 @@ impl Mission {
     pub fn from_toml_str(text: &str, source: &str) -> Result<Mission, MissionError> {
         parse(text, source, None)
     }
+
+    /// [`Mission::from_toml_str`] with a contour `file` read relative to `base_dir` (a mission file's directory).
+    pub fn from_toml_str_in(text: &str, source: &str, base_dir: Option<&Path>) -> Result<Mission, MissionError> {
+        parse(text, source, base_dir)
+    }
 }
 
 /// Parses and checks mission TOML; `source` names it in messages.

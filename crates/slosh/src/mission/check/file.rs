@@ -24,6 +24,10 @@ pub(super) struct MissionFile {
     #[serde(default)]
     #[allow(dead_code)]
     pub(super) autopilot: Option<serde::de::IgnoredAny>,
+    /// Read and checked by `dispersions::config` from the same text.
+    #[serde(default)]
+    #[allow(dead_code)]
+    pub(super) dispersions: Option<serde::de::IgnoredAny>,
 }
 
 #[derive(Deserialize)]
