@@ -51,6 +51,12 @@ pub enum Command {
     /// Writes stability.csv, poles.csv, stability.json, report.html and plots/ (SVG and PNG) into --out, all or
     /// nothing. With no mission file and no --preset it analyses the preset voyager-1973.
     Stability(StabilityArgs),
+    /// Monte Carlo dispersions: the mission flown --runs times with the inputs of its [dispersions] table drawn
+    /// from their distributions, on all cores.
+    ///
+    /// Writes cases.csv, envelopes.csv, worst.csv, sensitivities.csv, summary.json, report.html and plots/ (SVG and
+    /// PNG) into --out, all or nothing. Case K is flown alone by `slosh fly MISSION --case K`.
+    Dispersions(DispersionsArgs),
     /// The vehicle's pitch-plane plant with every tank's slosh modes, as a state space with named states, inputs
     /// and outputs: open loop (input: the gimbal command) and closed with the mission's [autopilot], at points of a
     /// flown mission.
@@ -67,6 +73,34 @@ pub enum Command {
 #[derive(Debug, Args)]
 pub struct ListArgs {
     /// Print JSON (an array, SI, the unit in every key) instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct DispersionsArgs {
+    /// A mission file (TOML) with a [dispersions] table (docs/mission-file.md).
+    pub mission: std::path::PathBuf,
+    /// Number of cases, 1 to 1,000,000; cases 1 to N are flown.
+    #[arg(long)]
+    pub runs: u64,
+    /// Output directory, owned by slosh: replaced whole when the study succeeds, untouched when it fails.
+    #[arg(long, default_value = "slosh-dispersions")]
+    pub out: std::path::PathBuf,
+    /// Number of lateral slosh modes per tank, 1 to 5 (each analysed time is a closed-loop eigenproblem).
+    #[arg(long, default_value_t = 1)]
+    pub modes: usize,
+    /// Output time step of each flight, with a unit; the envelopes are over these times.
+    #[arg(long, default_value = "1s", allow_hyphen_values = true)]
+    pub step: String,
+    /// Step of each case's closed-loop analysis, with a unit: every burn's start, then about every this long (a
+    /// whole number of output steps, at least one), and its end, as `slosh fly --stability-step`.
+    #[arg(long, default_value = "1s", allow_hyphen_values = true)]
+    pub stability_step: String,
+    /// Worker threads (default: every core). The cases are the same on any number.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print summary.json on stdout instead of the text summary.
     #[arg(long)]
     pub json: bool,
 }
@@ -301,6 +335,10 @@ pub struct FlyArgs {
     /// Leave the closed-loop section out of the report, even for a mission with an [autopilot].
     #[arg(long)]
     pub no_stability: bool,
+    /// Fly case K (from 1) of the mission file's [dispersions] instead of its nominal values: the case of that
+    /// number in `slosh dispersions`, with the same numbers.
+    #[arg(long, conflicts_with = "preset")]
+    pub case: Option<u64>,
 }
 
 /// The tank and its state, shared by `tank`, `tf` and `response`. Every field is checked by `input::tank::resolve`

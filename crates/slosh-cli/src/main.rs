@@ -13,7 +13,9 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use crate::args::{Cli, Command};
-use crate::commands::{compare, export, fly, pitch, plant, response, shape, stability, tank, tf};
+use crate::commands::{
+    compare, dispersions, export, fly, pitch, plant, response, shape, stability, tank, tf,
+};
 use crate::input::CliError;
 
 fn main() -> ExitCode {
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
         Command::Shape(args) => shape::run(&args),
         Command::Compare(args) => compare::run(&args),
         Command::Stability(args) => stability::run(&args),
+        Command::Dispersions(args) => dispersions::run(&args),
         Command::Plant(args) => plant::run(&args),
         Command::Export(command) => export::run(&command),
     };

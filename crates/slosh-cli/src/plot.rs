@@ -359,7 +359,7 @@ fn trim_zeros(text: &str) -> &str {
 }
 
 /// Tableau 10: distinct, colour-blind-considerate hues.
-const PALETTE: [RGBColor; 10] = [
+pub const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),

@@ -3,6 +3,7 @@
 //! `crate::output`, figures in `crate::plot`, the HTML page in `crate::report`.
 
 pub mod compare;
+pub mod dispersions;
 pub mod export;
 pub mod fly;
 pub mod pitch;

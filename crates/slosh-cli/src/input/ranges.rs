@@ -49,6 +49,22 @@ pub const RESPONSE_MAX_SAMPLES: f64 = 1e5;
 /// `shape --sweep`: fills of a sweep; 100 fills of a capsule take about 4 s at the default accuracy.
 pub const SHAPE_MAX_SWEEP: usize = 100;
 
+/// `dispersions --runs`: cases of a study. A voyager-1973 case at the defaults costs about 30 ms of one core, so a
+/// million is about four hours on two; the envelopes' memory is bounded separately, before any work.
+pub const DISPERSIONS_MAX_RUNS: u64 = 1_000_000;
+
+/// `--runs` within 1..=[`DISPERSIONS_MAX_RUNS`].
+pub fn runs(runs: u64) -> Result<u64, CliError> {
+    if runs == 0 || runs > DISPERSIONS_MAX_RUNS {
+        return Err(CliError::input(
+            "--runs",
+            runs,
+            format!("must be between 1 and {DISPERSIONS_MAX_RUNS}"),
+        ));
+    }
+    Ok(runs)
+}
+
 // Contour files (`shape --contour`, a mission's `kind = "contour"`) are bounded by the library,
 // `slosh::numeric::contour::{MAX_BYTES, MAX_POINTS}`, for every reader alike.
 

@@ -6,6 +6,7 @@ mod common;
 mod coast;
 mod compare;
 mod consistency;
+mod dispersions;
 mod docs;
 mod edges;
 mod export;

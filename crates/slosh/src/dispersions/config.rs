@@ -94,7 +94,7 @@ impl Input {
 
 /// An SI unit as a column-name suffix: `kg*m2` → `kg_m2`, `m/s` → `m_s`.
 pub fn unit_suffix(unit: &str) -> String {
-    unit.replace(['*', '/'], "_")
+    unit.replace(['*', '/'], "_").to_lowercase()
 }
 
 #[derive(Deserialize)]

@@ -38,11 +38,21 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     let options = fly_options(&args.step, args.modes)?;
     let stability_step_s = positive("--stability-step", &args.stability_step, Dimension::Time)?;
     let units = UnitSystem::parse(&args.units)?;
-    let mission = load_mission(
-        args.mission.as_deref(),
-        args.preset.as_deref(),
-        Some(DEFAULT_PRESET),
-    )?;
+    // `--case K`: the mission and autopilot of case K of the file's [dispersions].
+    let (mission, case_autopilot) = match args.case {
+        Some(k) => {
+            let (mission, autopilot) = super::dispersions::load_case(args.mission.as_deref(), k)?;
+            (mission, Some(autopilot))
+        }
+        None => {
+            let mission = load_mission(
+                args.mission.as_deref(),
+                args.preset.as_deref(),
+                Some(DEFAULT_PRESET),
+            )?;
+            (mission, None)
+        }
+    };
     check_table_size(&mission, &options, &args.step)?;
     // Before any work: refuses an --out that slosh may not replace, and repairs what a killed run left there.
     let staged = Staged::begin(&args.out)?;
@@ -53,12 +63,15 @@ pub fn run(args: &FlyArgs) -> Result<(), CliError> {
     let timeline = fly_mission(&mission, &options, &args.step)?;
     // A mission with an `[autopilot]` (every preset) also gets the closed-loop section of `slosh stability` in its
     // report, on this flight's modes and step; `slosh stability` writes the tables.
-    let autopilot = load_autopilot(
-        args.mission.as_deref(),
-        args.preset.as_deref(),
-        Some(DEFAULT_PRESET),
-        &mission,
-    )?;
+    let autopilot = match case_autopilot {
+        Some(autopilot) => autopilot,
+        None => load_autopilot(
+            args.mission.as_deref(),
+            args.preset.as_deref(),
+            Some(DEFAULT_PRESET),
+            &mission,
+        )?,
+    };
     let flight = match autopilot {
         Some(autopilot) if !args.no_stability => {
             crate::input::ranges::modes(

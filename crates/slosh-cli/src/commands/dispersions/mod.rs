@@ -1,0 +1,313 @@
+//! `slosh dispersions`: a mission flown case after case with its `[dispersions]` drawn, on all cores; the cases,
+//! envelopes, worst cases, sensitivities, plots and a report, all or nothing.
+
+pub mod plots;
+pub mod report;
+pub mod tables;
+
+use std::io::Write;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+use slosh::control::{ControlError, StabilitySweep};
+use slosh::dispersions::stats::{Band, EnvelopeKey, envelope_at, envelope_keys};
+use slosh::dispersions::{CaseOptions, Outcome, Study, fly_case};
+use slosh::mission::{Mission, MissionError};
+use slosh::units::Dimension;
+
+use crate::args::DispersionsArgs;
+use crate::input::flight::fly_options;
+use crate::input::{CliError, positive, ranges};
+use crate::output::Staged;
+use crate::output::progress::Progress;
+use crate::plot;
+
+/// One flown case: its number, drawn inputs (SI) and outcome.
+pub struct CaseRun {
+    pub number: u64,
+    pub inputs_si: Vec<f64>,
+    pub outcome: Outcome,
+}
+
+/// A whole study.
+pub struct StudyResult {
+    pub study: Study,
+    pub nominal: Mission,
+    /// The nominal flight's outcome and closed loop (the fan chart's reference and the autopilot bandwidth).
+    pub nominal_outcome: Outcome,
+    pub nominal_sweep: Option<StabilitySweep>,
+    pub options: CaseOptions,
+    pub runs: Vec<CaseRun>,
+    /// Per envelope point, the (ω_n, m_n) bands.
+    pub envelopes: Vec<(EnvelopeKey, Option<Band>, Option<Band>)>,
+}
+
+pub fn run(args: &DispersionsArgs) -> Result<(), CliError> {
+    let runs = ranges::runs(args.runs)?;
+    ranges::modes(
+        args.modes,
+        ranges::CLOSED_LOOP_MAX_MODES,
+        "each analysed time of each case is a closed-loop eigenproblem whose cost grows as the cube of the modes",
+    )?;
+    crate::input::output_dir("--out", &args.out)?;
+    let fly = fly_options(&args.step, args.modes)?;
+    let stability_step_s = positive("--stability-step", &args.stability_step, Dimension::Time)?;
+    let stride = (stability_step_s / fly.step_s).round().clamp(1.0, 1e9) as usize;
+    let threads = match args.threads {
+        Some(0) => return Err(CliError::input("--threads", 0, "must be at least 1")),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let study = Study::load(&args.mission)
+        .map_err(CliError::Mission)?
+        .ok_or_else(|| {
+            CliError::Mission(MissionError::At {
+                file: args.mission.display().to_string(),
+                line: 1,
+                column: 1,
+                field: "dispersions".into(),
+                problem: "missing: the file has no [dispersions] table to draw the cases from \
+                          (docs/mission-file.md)"
+                    .into(),
+            })
+        })?;
+    let options = CaseOptions {
+        fly,
+        stability_stride: stride,
+    };
+    let staged = Staged::begin(&args.out)?;
+    let result = fly_study(study, runs, options, threads, &args.step)?;
+    let mut progress = Progress::new(0);
+    let figures = plots::figures(&result);
+    progress.phase(2 + figures.len());
+    progress.at(0, "tables");
+    let written = tables::write_all(staged.dir(), &result)?;
+    for (f, figure) in figures.iter().enumerate() {
+        progress.at(1 + f, &format!("plots/{}", figure.stem));
+        plot::write_svg_and_png(
+            &figure.figure,
+            &staged.path(&format!("plots/{}.svg", figure.stem))?,
+        )?;
+    }
+    progress.at(1 + figures.len(), "report.html");
+    let html = report::report(&result, &written, &figures).to_html()?;
+    staged.write("report.html", html)?;
+    staged.commit()?;
+    drop(progress);
+    if args.json {
+        let mut out = std::io::stdout().lock();
+        serde_json::to_writer_pretty(&mut out, &written.summary).map_err(std::io::Error::from)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    print_summary(
+        &mut std::io::stdout().lock(),
+        &result,
+        &written,
+        &args.out,
+        figures.len(),
+    )?;
+    Ok(())
+}
+
+/// `slosh fly MISSION --case K`: the mission and autopilot of case `number` of the file's `[dispersions]`.
+pub fn load_case(
+    path: Option<&std::path::Path>,
+    number: u64,
+) -> Result<(Mission, Option<slosh::control::Autopilot>), CliError> {
+    let Some(path) = path else {
+        return Err(CliError::input(
+            "--case",
+            number,
+            "needs a mission file with a [dispersions] table",
+        ));
+    };
+    if number == 0 {
+        return Err(CliError::input(
+            "--case",
+            number,
+            "cases are numbered from 1",
+        ));
+    }
+    let study = Study::load(path)
+        .map_err(CliError::Mission)?
+        .ok_or_else(|| {
+            CliError::input(
+                "--case",
+                number,
+                format!(
+                    "{} has no [dispersions] table to draw the case from",
+                    path.display()
+                ),
+            )
+        })?;
+    let case = study.case(number).map_err(CliError::Mission)?;
+    Ok((case.mission, case.autopilot))
+}
+
+/// Flies the nominal mission and every case on `threads` threads, then the envelopes.
+pub fn fly_study(
+    study: Study,
+    runs: u64,
+    options: CaseOptions,
+    threads: usize,
+    step_text: &str,
+) -> Result<StudyResult, CliError> {
+    let (nominal, autopilot) = study.nominal().map_err(CliError::Mission)?;
+    let fail = |error: ControlError| match error {
+        ControlError::Mission(MissionError::Option {
+            option: "step_s",
+            problem,
+        }) => CliError::input("--step", step_text, problem),
+        ControlError::Mission(other) => CliError::Mission(other),
+        other => CliError::Mission(MissionError::File {
+            file: study.source.clone(),
+            problem: other.to_string(),
+        }),
+    };
+    crate::input::flight::check_table_size(&nominal, &options.fly, step_text)?;
+    check_envelope_size(&study, &nominal, runs, &options, step_text)?;
+    let nominal_timeline =
+        slosh::mission::fly(&nominal, &options.fly).map_err(|e| fail(ControlError::Mission(e)))?;
+    let nominal_sweep = match &autopilot {
+        Some(autopilot) => {
+            let geometry = slosh::control::VehicleGeometry::from_mission(&nominal)
+                .map_err(CliError::Mission)?;
+            let sampling = slosh::control::Sampling {
+                stride: options.stability_stride,
+                progress: None,
+            };
+            Some(
+                slosh::control::sweep_flown_sampled(
+                    &nominal,
+                    &geometry,
+                    autopilot,
+                    nominal_timeline.clone(),
+                    slosh::control::StabilityOptions::default().points_per_decade,
+                    &sampling,
+                )
+                .map_err(fail)?,
+            )
+        }
+        None => None,
+    };
+    let nominal_outcome = Outcome::of(&nominal, &nominal_timeline, nominal_sweep.as_ref());
+
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| CliError::input("--threads", threads, e))?;
+    let progress = Mutex::new(Progress::new(runs as usize));
+    let done = AtomicUsize::new(0);
+    let results: Vec<Result<CaseRun, ControlError>> = pool.install(|| {
+        (1..=runs)
+            .into_par_iter()
+            .map(|number| {
+                let result = fly_case(&study, number, &options).map(|(case, outcome)| CaseRun {
+                    number,
+                    inputs_si: case.inputs_si,
+                    outcome,
+                });
+                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                if let Ok(mut bar) = progress.try_lock() {
+                    bar.at(n, "cases");
+                }
+                result
+            })
+            .collect()
+    });
+    drop(progress);
+    // The first failing case by number, whatever the thread that met it first.
+    let runs: Vec<CaseRun> = results
+        .into_iter()
+        .collect::<Result<_, _>>()
+        .map_err(fail)?;
+
+    let n_tanks = nominal.tanks.len();
+    let outcomes: Vec<&Outcome> = runs.iter().map(|r| &r.outcome).collect();
+    let keys = envelope_keys(&outcomes, n_tanks);
+    let envelopes = pool.install(|| {
+        keys.par_iter()
+            .map(|&key| {
+                let (omega, mass) = envelope_at(&outcomes, n_tanks, key);
+                (key, omega, mass)
+            })
+            .collect()
+    });
+    Ok(StudyResult {
+        study,
+        nominal,
+        nominal_outcome,
+        nominal_sweep,
+        options,
+        runs,
+        envelopes,
+    })
+}
+
+/// The most memory the envelopes' samples may take: every case keeps (ω_n, m_n) per tank, mode and output time.
+pub const MAX_ENVELOPE_BYTES: f64 = 2e9;
+
+fn check_envelope_size(
+    study: &Study,
+    nominal: &Mission,
+    runs: u64,
+    options: &CaseOptions,
+    step_text: &str,
+) -> Result<(), CliError> {
+    let rows = slosh::mission::planned_rows(nominal, &options.fly).map_err(CliError::Mission)?;
+    let bytes = rows as f64 * options.fly.n_modes as f64 * 16.0 * runs as f64;
+    if bytes > MAX_ENVELOPE_BYTES {
+        return Err(CliError::input(
+            "--runs",
+            runs,
+            format!(
+                "with --step {step_text} and --modes {} the envelopes of {} would hold about {:.1} GB; at most \
+                 {:.0} GB: use fewer runs, a coarser step or fewer modes",
+                options.fly.n_modes,
+                study.source,
+                bytes / 1e9,
+                MAX_ENVELOPE_BYTES / 1e9
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn print_summary(
+    out: &mut impl Write,
+    result: &StudyResult,
+    written: &tables::Written,
+    dir: &std::path::Path,
+    n_figures: usize,
+) -> std::io::Result<()> {
+    let summary = &written.summary;
+    writeln!(
+        out,
+        "{}: {} cases of seed {} ({} inputs dispersed), {} stable, {} unstable",
+        result.nominal.name,
+        summary.runs,
+        summary.seed,
+        summary.inputs.len(),
+        summary.stable_cases,
+        summary.runs - summary.stable_cases
+    )?;
+    for worst in &summary.worst {
+        writeln!(
+            out,
+            "  worst {}: {} in case {} (slosh fly {} --case {})",
+            worst.outcome,
+            crate::output::number::sig(worst.value, 4),
+            worst.case,
+            result.study.source,
+            worst.case
+        )?;
+    }
+    writeln!(
+        out,
+        "wrote {}/: cases.csv, envelopes.csv, worst.csv, sensitivities.csv, summary.json, {} plots, report.html",
+        dir.display(),
+        n_figures
+    )
+}
