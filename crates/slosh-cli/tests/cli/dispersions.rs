@@ -233,3 +233,56 @@ fn bad_input_is_refused_in_one_line() {
     );
     assert!(!Path::new(out).exists(), "nothing written on a refusal");
 }
+
+/// The study's report in headless Chromium, as `report_browser` checks `slosh fly`'s: every figure laid out, drawn
+/// and labelled, and each a file pair under plots/.
+#[test]
+#[ignore = "external: needs Chromium (bash .ci/run installs it)"]
+fn report_renders_every_figure_in_headless_chromium() {
+    use crate::report_browser::{RENDER_CHECK, chromium, figure_ids, run_chromium};
+    let chromium = chromium();
+    let work = Path::new(env!("CARGO_TARGET_TMPDIR")).join("report_browser_dispersions");
+    let _ = std::fs::remove_dir_all(&work);
+    std::fs::create_dir_all(&work).unwrap();
+    let out = work.join("out");
+    study(&out, "8", "2");
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let expected = figure_ids(&html);
+    // Three fan charts, three histograms, one scatter.
+    assert_eq!(expected.len(), 7, "{expected:?}");
+    for caption in html.split("(plots/").skip(1) {
+        let (svg, _) = caption.split_once(')').unwrap();
+        for file in [svg.to_string(), svg.replace(".svg", ".png")] {
+            assert!(out.join("plots").join(&file).metadata().is_ok_and(|m| m.len() > 0), "{file}");
+        }
+    }
+    let checked = work.join("render-check.html");
+    std::fs::write(&checked, html.replace("</body>", &format!("{RENDER_CHECK}</body>"))).unwrap();
+    let profile = tempfile::tempdir().unwrap();
+    let dom = run_chromium(
+        &chromium,
+        profile.path(),
+        &["--dump-dom".into(), format!("file://{}", checked.display())],
+    );
+    assert!(dom.success, "chromium --dump-dom failed:\n{}", dom.stderr);
+    let check = dom
+        .stdout
+        .split_once("<pre id=\"render-check\">")
+        .and_then(|(_, rest)| rest.split_once("</pre>"))
+        .map(|(check, _)| check.to_string())
+        .expect("render-check output in the dumped DOM");
+    let mut rendered = std::collections::BTreeSet::new();
+    for line in check.lines() {
+        let fields: Vec<&str> = line.split_whitespace().collect();
+        let [_, id, numbers @ ..] = fields.as_slice() else {
+            continue;
+        };
+        let n: Vec<f64> = numbers.iter().filter_map(|x| x.parse().ok()).collect();
+        assert_eq!(n.len(), 5, "{line}");
+        assert!(n[0] > 100.0 && n[1] > 50.0, "figure {id} laid out small: {line}");
+        assert!(n[2] > 0.0 && n[3] > 0.0, "figure {id} drew nothing: {line}");
+        assert!(n[4] >= 3.0, "figure {id}: title and axis labels: {line}");
+        rendered.insert(id.to_string());
+    }
+    assert_eq!(rendered, expected, "every figure rendered");
+}

@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 
 /// Appended to a copy of the report (the report itself has no script): lists each figure's laid-out box, the box of
 /// what it drew, and how many text elements have a rendered length (a font was found for them).
-const RENDER_CHECK: &str = r#"<pre id="render-check"></pre>
+pub(crate) const RENDER_CHECK: &str = r#"<pre id="render-check"></pre>
 <script>
 const rows = [...document.querySelectorAll('svg[data-figure]')].map(svg => {
   const r = svg.getBoundingClientRect();
@@ -28,7 +28,7 @@ document.getElementById('render-check').textContent = rows.join('\n');
 
 const TIMEOUT: Duration = Duration::from_secs(90);
 
-fn chromium() -> PathBuf {
+pub(crate) fn chromium() -> PathBuf {
     let path = std::env::var_os("SLOSH_CHROMIUM")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
@@ -41,15 +41,15 @@ fn chromium() -> PathBuf {
 }
 
 /// What Chromium printed, and whether it exited 0.
-struct Run {
-    success: bool,
-    stdout: String,
-    stderr: String,
+pub(crate) struct Run {
+    pub success: bool,
+    pub stdout: String,
+    pub stderr: String,
 }
 
 /// Runs Chromium headless on a local file, offline, with a fresh profile, and kills it if it hangs. Its output goes
 /// to files, not pipes: a dumped DOM is larger than a pipe's buffer, and nobody reads a pipe while we poll.
-fn run_chromium(chromium: &Path, profile: &Path, args: &[String]) -> Run {
+pub(crate) fn run_chromium(chromium: &Path, profile: &Path, args: &[String]) -> Run {
     let stdout_path = profile.join("chromium.stdout");
     let stderr_path = profile.join("chromium.stderr");
     let mut child = Command::new(chromium)
@@ -94,7 +94,7 @@ fn run_chromium(chromium: &Path, profile: &Path, args: &[String]) -> Run {
 }
 
 /// The `data-figure` ids in the report's source.
-fn figure_ids(html: &str) -> BTreeSet<String> {
+pub(crate) fn figure_ids(html: &str) -> BTreeSet<String> {
     html.split("<svg data-figure=\"")
         .skip(1)
         .filter_map(|rest| rest.split_once('"').map(|(id, _)| id.to_string()))
