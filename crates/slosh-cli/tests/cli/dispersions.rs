@@ -253,11 +253,21 @@ fn report_renders_every_figure_in_headless_chromium() {
     for caption in html.split("(plots/").skip(1) {
         let (svg, _) = caption.split_once(')').unwrap();
         for file in [svg.to_string(), svg.replace(".svg", ".png")] {
-            assert!(out.join("plots").join(&file).metadata().is_ok_and(|m| m.len() > 0), "{file}");
+            assert!(
+                out.join("plots")
+                    .join(&file)
+                    .metadata()
+                    .is_ok_and(|m| m.len() > 0),
+                "{file}"
+            );
         }
     }
     let checked = work.join("render-check.html");
-    std::fs::write(&checked, html.replace("</body>", &format!("{RENDER_CHECK}</body>"))).unwrap();
+    std::fs::write(
+        &checked,
+        html.replace("</body>", &format!("{RENDER_CHECK}</body>")),
+    )
+    .unwrap();
     let profile = tempfile::tempdir().unwrap();
     let dom = run_chromium(
         &chromium,
@@ -279,7 +289,10 @@ fn report_renders_every_figure_in_headless_chromium() {
         };
         let n: Vec<f64> = numbers.iter().filter_map(|x| x.parse().ok()).collect();
         assert_eq!(n.len(), 5, "{line}");
-        assert!(n[0] > 100.0 && n[1] > 50.0, "figure {id} laid out small: {line}");
+        assert!(
+            n[0] > 100.0 && n[1] > 50.0,
+            "figure {id} laid out small: {line}"
+        );
         assert!(n[2] > 0.0 && n[3] > 0.0, "figure {id} drew nothing: {line}");
         assert!(n[4] >= 3.0, "figure {id}: title and axis labels: {line}");
         rendered.insert(id.to_string());

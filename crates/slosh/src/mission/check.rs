@@ -48,7 +48,11 @@ impl Mission {
     }
 
     /// [`Mission::from_toml_str`] with a contour `file` read relative to `base_dir` (a mission file's directory).
-    pub fn from_toml_str_in(text: &str, source: &str, base_dir: Option<&Path>) -> Result<Mission, MissionError> {
+    pub fn from_toml_str_in(
+        text: &str,
+        source: &str,
+        base_dir: Option<&Path>,
+    ) -> Result<Mission, MissionError> {
         parse(text, source, base_dir)
     }
 }

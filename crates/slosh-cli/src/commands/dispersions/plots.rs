@@ -192,11 +192,11 @@ fn histograms(result: &StudyResult) -> Vec<StudyFigure> {
                 .with_color(PALETTE[b % PALETTE.len()]),
             );
         }
-        if *suffix == "min_slosh_damping_ratio" {
-            if let Some(sweep) = &result.nominal_sweep {
-                let threshold = sweep.autopilot.damping_threshold;
-                figure = figure.with_marker(threshold, format!("threshold {threshold}"));
-            }
+        if *suffix == "min_slosh_damping_ratio"
+            && let Some(sweep) = &result.nominal_sweep
+        {
+            let threshold = sweep.autopilot.damping_threshold;
+            figure = figure.with_marker(threshold, format!("threshold {threshold}"));
         }
         out.push(StudyFigure {
             stem: format!("{:02}-histogram-{}", 10 + q, suffix.replace('_', "-")),
@@ -240,10 +240,10 @@ fn scatter(result: &StudyResult) -> Option<StudyFigure> {
     let mut best: Option<(usize, usize, f64)> = None;
     for i in 0..inputs.len() {
         let x: Vec<f64> = result.runs.iter().map(|r| r.inputs_si[i]).collect();
-        if let Some((r, _)) = slosh::dispersions::stats::correlation(&x, &y) {
-            if best.is_none_or(|b| r.abs() > b.2.abs()) {
-                best = Some((i, o, r));
-            }
+        if let Some((r, _)) = slosh::dispersions::stats::correlation(&x, &y)
+            && best.is_none_or(|b| r.abs() > b.2.abs())
+        {
+            best = Some((i, o, r));
         }
     }
     let (i, o, r) = best?;
