@@ -24,6 +24,7 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::InputError;
 
+use super::element::{ElementKernel, Metric};
 use super::mesh::Mesh;
 use super::quadrature::{LagrangeBasis, gauss_legendre, gll_nodes};
 
@@ -67,17 +68,46 @@ impl Band {
         }
     }
 
-    /// Right-looking Cholesky on the first `k_end` columns; the trailing block becomes the Schur complement.
+    /// Right-looking Cholesky on the first `k_end` columns; the trailing block becomes the Schur complement. The
+    /// loops are compiled for the widest lanes the processor has ([`pulp::Arch`]; about half the solve's time, and
+    /// without contraction into FMA, so the same result on every processor).
     fn partial_cholesky(&mut self, k_end: usize) -> Result<(), ()> {
+        pulp::Arch::new().dispatch(BandCholesky { band: self, k_end })
+    }
+
+    /// y ← L⁻¹ y on the first `k_end` unknowns, updating the rest: the condensed right-hand side.
+    fn forward(&self, y: &mut [f64], k_end: usize) {
         let w = self.bw + 1;
         for k in 0..k_end {
-            let pivot = self.data[k * w];
+            y[k] /= self.data[k * w];
+            let last = (k + self.bw).min(self.n - 1);
+            for i in k + 1..=last {
+                y[i] -= self.data[k * w + i - k] * y[k];
+            }
+        }
+    }
+}
+
+struct BandCholesky<'a> {
+    band: &'a mut Band,
+    k_end: usize,
+}
+
+impl pulp::WithSimd for BandCholesky<'_> {
+    type Output = Result<(), ()>;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> Result<(), ()> {
+        let Band { n, bw, data } = self.band;
+        let (n, bw, w) = (*n, *bw, *bw + 1);
+        for k in 0..self.k_end {
+            let pivot = data[k * w];
             if pivot.is_nan() || pivot <= 0.0 {
                 return Err(());
             }
             let d = pivot.sqrt();
-            let last = (k + self.bw).min(self.n - 1);
-            let (head, tail) = self.data.split_at_mut((k + 1) * w);
+            let last = (k + bw).min(n - 1);
+            let (head, tail) = data.split_at_mut((k + 1) * w);
             let col = &mut head[k * w..k * w + w];
             col[0] = d;
             for v in &mut col[1..=last - k] {
@@ -95,18 +125,6 @@ impl Band {
             }
         }
         Ok(())
-    }
-
-    /// y ← L⁻¹ y on the first `k_end` unknowns, updating the rest: the condensed right-hand side.
-    fn forward(&self, y: &mut [f64], k_end: usize) {
-        let w = self.bw + 1;
-        for k in 0..k_end {
-            y[k] /= self.data[k * w];
-            let last = (k + self.bw).min(self.n - 1);
-            for i in k + 1..=last {
-                y[i] -= self.data[k * w + i - k] * y[k];
-            }
-        }
     }
 }
 
@@ -165,67 +183,42 @@ pub fn condense(mesh: &Mesh, p: usize, m: u32) -> Result<SurfaceProblem, InputEr
         })
         .collect();
     let interior: Vec<usize> = (0..np * np).filter(|l| !boundary.contains(l)).collect();
-    let rows = if m > 0 { 3 } else { 2 };
-    let mut a_mat = DMatrix::<f64>::zeros(rows * nq * nq, np * np);
-    let mf = f64::from(m);
-    let mut geometry = vec![[0.0; 5]; nq * nq];
+    let mut kernel = ElementKernel::new(&basis, &tables, &boundary, &interior);
+    let mut metric = Metric::zeros(nq);
+    let m2 = f64::from(m).powi(2);
+    let mut ids = Vec::with_capacity(boundary.len());
+    let xi_sides: Vec<Vec<_>> = (0..ns)
+        .map(|i| rule.iter().map(|&(x, _)| mesh.xi_sides(i, x)).collect())
+        .collect();
     for j in 0..nt {
-        for i in 0..ns {
-            // Geometric factors per quadrature point, then A column by column (contiguous in column-major storage):
-            // rows sw·∂ψ/∂r, sw·∂ψ/∂z and, for m > 0, sw0·ψ.
-            for qj in 0..nq {
-                for qi in 0..nq {
-                    let (x, jac) = mesh.map(i, j, rule[qi].0, rule[qj].0);
+        let eta_sides: Vec<_> = rule.iter().map(|&(x, _)| mesh.eta_sides(j, x)).collect();
+        for (i, xi_sides) in xi_sides.iter().enumerate() {
+            // The metric w r det J · J⁻¹J⁻ᵀ and m² w det J / r at every quadrature point (element::Metric).
+            for (qj, eta_side) in eta_sides.iter().enumerate() {
+                for (qi, xi_side) in xi_sides.iter().enumerate() {
+                    let (x, jac) = mesh.blend(xi_side, eta_side);
                     let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
                     if det.is_nan() || det <= 0.0 || x[0].is_nan() || x[0] <= 0.0 {
                         return Err(fold());
                     }
-                    let wdet = rule[qi].1 * rule[qj].1 * det;
-                    let sw = (wdet * x[0]).sqrt() / det;
-                    geometry[qj * nq + qi] = [
-                        sw * jac[1][1],
-                        -sw * jac[1][0],
-                        -sw * jac[0][1],
-                        sw * jac[0][0],
-                        (wdet / x[0]).sqrt() * mf,
-                    ];
+                    let w = rule[qi].1 * rule[qj].1;
+                    let c = w * x[0] / det;
+                    metric.g11[(qi, qj)] = c * (jac[1][1] * jac[1][1] + jac[0][1] * jac[0][1]);
+                    metric.g12[(qi, qj)] = -c * (jac[1][1] * jac[1][0] + jac[0][1] * jac[0][0]);
+                    metric.g22[(qi, qj)] = c * (jac[1][0] * jac[1][0] + jac[0][0] * jac[0][0]);
+                    metric.g0[(qi, qj)] = w * det * m2 / x[0];
                 }
             }
-            let npts = nq * nq;
-            for b in 0..np {
-                for a in 0..np {
-                    let col = b * np + a;
-                    let column =
-                        &mut a_mat.as_mut_slice()[col * rows * npts..(col + 1) * rows * npts];
-                    for qj in 0..nq {
-                        let (vj, dj) = (&tables[qj].0[b], &tables[qj].1[b]);
-                        for (qi, (values, derivs)) in tables.iter().enumerate() {
-                            let (vi, di) = (values[a], derivs[a]);
-                            let (f_xi, f_eta) = (di * vj, vi * dj);
-                            let row = qj * nq + qi;
-                            let [xr, er, xz, ez, s0] = geometry[row];
-                            column[row] = f_xi * xr + f_eta * er;
-                            column[npts + row] = f_xi * xz + f_eta * ez;
-                            if m > 0 {
-                                column[2 * npts + row] = s0 * vi * vj;
-                            }
-                        }
-                    }
-                }
-            }
-            // Aᵀ A through an explicit transpose: `*` goes to the blocked matrix product, `tr_mul` to column dot
-            // products, four times slower here.
-            let k = a_mat.transpose() * &a_mat;
-            let schur = condense_bubbles(&k, &boundary, &interior).ok_or_else(fold)?;
-            for (bi, &li) in boundary.iter().enumerate() {
-                let gi = local_global(i, j, li % np, li / np);
+            kernel.condense(&metric, m > 0).ok_or_else(fold)?;
+            ids.clear();
+            ids.extend(boundary.iter().map(|&l| local_global(i, j, l % np, l / np)));
+            for (bi, &gi) in ids.iter().enumerate() {
                 if gi == usize::MAX {
                     continue;
                 }
-                for (bj, &lj) in boundary.iter().enumerate().take(bi + 1) {
-                    let gj = local_global(i, j, lj % np, lj / np);
+                for (bj, &gj) in ids.iter().enumerate().take(bi + 1) {
                     if gj != usize::MAX {
-                        band.add(gi, gj, schur[(bi, bj)]);
+                        band.add(gi, gj, kernel.schur(bi, bj));
                     }
                 }
             }
@@ -290,21 +283,4 @@ pub fn condense(mesh: &Mesh, p: usize, m: u32) -> Result<SurfaceProblem, InputEr
         contact: n_surface - 1,
         wall_inner_energy,
     })
-}
-
-/// S_e = K_bb − K_bi K_ii⁻¹ K_ib for one element.
-fn condense_bubbles(
-    k: &DMatrix<f64>,
-    boundary: &[usize],
-    interior: &[usize],
-) -> Option<DMatrix<f64>> {
-    let kbb = k.select_rows(boundary).select_columns(boundary);
-    if interior.is_empty() {
-        return Some(kbb);
-    }
-    let kii = k.select_rows(interior).select_columns(interior);
-    let kib = k.select_rows(interior).select_columns(boundary);
-    let chol = kii.cholesky()?;
-    let x = chol.solve(&kib);
-    Some(kbb - kib.transpose() * x)
 }

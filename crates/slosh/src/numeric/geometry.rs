@@ -123,9 +123,11 @@ impl Segment {
     }
 }
 
-/// ∫_a^b f(u) du by 24-point Gauss–Legendre.
+/// ∫_a^b f(u) du by 24-point Gauss–Legendre (the rule computed once: its Newton iterations cost more than the
+/// integral).
 fn integrate(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    let rule = gauss_legendre(24);
+    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    let rule = RULE.get_or_init(|| gauss_legendre(24));
     let half = 0.5 * (b - a);
     rule.iter()
         .map(|&(x, w)| w * f(a + half * (x + 1.0)))

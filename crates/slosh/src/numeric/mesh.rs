@@ -250,26 +250,70 @@ impl Mesh {
 
     /// Position [r, z] and Jacobian [[r_ξ, r_η], [z_ξ, z_η]] of element (i, j) at local (ξ, η) ∈ [−1, 1]².
     pub fn map(&self, i: usize, j: usize, xi: f64, eta: f64) -> (Point, [[f64; 2]; 2]) {
+        self.blend(&self.xi_sides(i, xi), &self.eta_sides(j, eta))
+    }
+
+    /// The bottom and top sides at ξ in element column i: what [`Mesh::map`] needs of them, which depends on
+    /// (i, ξ) alone, so that a quadrature loop evaluates the wall (trigonometry, for arcs) once per column and node.
+    pub fn xi_sides(&self, i: usize, xi: f64) -> XiSides {
         let fx = 0.5 * (xi + 1.0);
-        let fy = 0.5 * (eta + 1.0);
-        let lerp =
-            |b: &[f64], k: usize, f: f64| (b[k] + f * (b[k + 1] - b[k]), 0.5 * (b[k + 1] - b[k]));
         // Blending weights are the sides' common length fractions, so each side is blended in its own arclength-like
         // parameter (blending by element index instead would overshoot the domain where the mesh is graded).
         let (s, s_xi) = lerp(&self.top, i, fx);
         let (s, s_xi) = (s / self.contact_radius, s_xi / self.contact_radius);
-        let (t, t_eta) = lerp(&self.left, j, fy);
-        let (t, t_eta) = (t / self.fill_height, t_eta / self.fill_height);
         let (sb, dsb) = lerp(&self.bottom, i, fx);
         let (bp, bd) = self.wall.at(self.bottom_piece[i], sb);
         let bd = [bd[0] * dsb, bd[1] * dsb];
+        let (rt, drt) = lerp(&self.top, i, fx);
+        let (tp, td) = ([rt, self.fill_height], [drt, 0.0]);
+        XiSides {
+            s,
+            s_xi,
+            bp,
+            bd,
+            tp,
+            td,
+        }
+    }
+
+    /// The left and right sides at η in element row j (see [`Mesh::xi_sides`]).
+    pub fn eta_sides(&self, j: usize, eta: f64) -> EtaSides {
+        let fy = 0.5 * (eta + 1.0);
+        let (t, t_eta) = lerp(&self.left, j, fy);
+        let (t, t_eta) = (t / self.fill_height, t_eta / self.fill_height);
         let (sr, dsr) = lerp(&self.right, j, fy);
         let (rp, rd) = self.wall.at(self.right_piece[j], sr);
         let rd = [rd[0] * dsr, rd[1] * dsr];
-        let (rt, drt) = lerp(&self.top, i, fx);
-        let (tp, td) = ([rt, self.fill_height], [drt, 0.0]);
         let (zl, dzl) = lerp(&self.left, j, fy);
         let (lp, ld) = ([0.0, zl], [0.0, dzl]);
+        EtaSides {
+            t,
+            t_eta,
+            rp,
+            rd,
+            lp,
+            ld,
+        }
+    }
+
+    /// The Gordon–Hall map from its sides: position and Jacobian (see [`Mesh::map`]).
+    pub fn blend(&self, xs: &XiSides, es: &EtaSides) -> (Point, [[f64; 2]; 2]) {
+        let XiSides {
+            s,
+            s_xi,
+            bp,
+            bd,
+            tp,
+            td,
+        } = *xs;
+        let EtaSides {
+            t,
+            t_eta,
+            rp,
+            rd,
+            lp,
+            ld,
+        } = *es;
         let [p00, p10, p01, p11] = self.corners;
         let mut x = [0.0; 2];
         let mut jac = [[0.0; 2]; 2];
@@ -286,6 +330,34 @@ impl Mesh {
         }
         (x, jac)
     }
+}
+
+/// The point at fraction f of interval k of breakpoints b, and its derivative by the local coordinate.
+fn lerp(b: &[f64], k: usize, f: f64) -> (f64, f64) {
+    (b[k] + f * (b[k + 1] - b[k]), 0.5 * (b[k + 1] - b[k]))
+}
+
+/// The bottom and top sides of the map at one (element column, ξ): blending weight s and ds/dξ, points and
+/// derivatives by ξ.
+#[derive(Debug, Clone, Copy)]
+pub struct XiSides {
+    s: f64,
+    s_xi: f64,
+    bp: Point,
+    bd: Point,
+    tp: Point,
+    td: Point,
+}
+
+/// The left and right sides at one (element row, η), as [`XiSides`].
+#[derive(Debug, Clone, Copy)]
+pub struct EtaSides {
+    t: f64,
+    t_eta: f64,
+    rp: Point,
+    rd: Point,
+    lp: Point,
+    ld: Point,
 }
 
 /// Breakpoints of two opposite sides, of lengths `a.0` and `b.0` with required interior points `a.1`, `b.1` and

@@ -29,6 +29,7 @@
 //! - G. E. Karniadakis, S. J. Sherwin, *Spectral/hp Element Methods for CFD*, 2nd ed., Oxford, 2005.
 
 pub mod contour;
+pub mod element;
 pub mod fem;
 pub mod geometry;
 pub mod mesh;
