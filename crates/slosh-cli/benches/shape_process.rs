@@ -3,7 +3,8 @@
 //!
 //! Goals: one fill at most 10 ms, a 100-fill capsule sweep at most 0.5 s, on this machine's two cores. The machine's
 //! speed varies from day to day, so the guide quotes each figure with its ratio to `process_start`, the same binary
-//! doing no work (`slosh --version`), timed in the same run.
+//! doing no work (`slosh --version`), timed in the same run; the peer Slosh-PY is timed on the same tanks by
+//! `slosh_py_peer.py` beside this file (docs/performance.md).
 
 use std::process::{Command, Stdio};
 
@@ -30,9 +31,9 @@ fn benches(c: &mut Criterion) {
         "--kind",
         "sphere",
         "--diameter",
-        "2m",
-        "--fill-height",
         "1m",
+        "--fill",
+        "50%",
     ];
     group.bench_function("half_full_sphere_3_modes", |b| {
         b.iter(|| run(&[&sphere[..], &FLUID[..]].concat()))

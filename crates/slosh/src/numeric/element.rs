@@ -222,3 +222,77 @@ impl pulp::WithSimd for DenseCholesky<'_> {
         Some(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::numeric::quadrature::{gauss_legendre, gll_nodes};
+
+    /// The sum-factorised, condensed element matrix against the quadrature-point loop and nalgebra's Cholesky, on a
+    /// seeded random metric (symmetric positive definite at every point), degrees 2 to 8, with and without m².
+    #[test]
+    fn matches_the_quadrature_point_loop() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut random = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for p in [2, 5, 6, 8] {
+            let np = p + 1;
+            let basis = LagrangeBasis::new(gll_nodes(p));
+            let rule = gauss_legendre(p + 2);
+            let nq = rule.len();
+            let tables: Vec<_> = rule.iter().map(|&(x, _)| basis.eval(x)).collect();
+            let boundary: Vec<usize> = (0..np * np)
+                .filter(|l| [0, p].contains(&(l % np)) || [0, p].contains(&(l / np)))
+                .collect();
+            let interior: Vec<usize> = (0..np * np).filter(|l| !boundary.contains(l)).collect();
+            let mut kernel = ElementKernel::new(&basis, &tables, &boundary, &interior);
+            for with_g0 in [false, true] {
+                let mut metric = Metric::zeros(nq);
+                for q in 0..nq * nq {
+                    let (a, b, c) = (0.5 + random(), random() - 0.5, 0.5 + random());
+                    metric.g11[q] = a * a + b * b;
+                    metric.g12[q] = b * c;
+                    metric.g22[q] = c * c;
+                    metric.g0[q] = if with_g0 { random() } else { 0.0 };
+                }
+                kernel.condense(&metric, with_g0).unwrap();
+                let k = DMatrix::from_fn(np * np, np * np, |la, lb| {
+                    let mut sum = 0.0;
+                    for q2 in 0..nq {
+                        for q1 in 0..nq {
+                            let (v, d) = (&tables[q1], &tables[q2]);
+                            let grad = |l: usize| {
+                                let (a1, a2) = (l % np, l / np);
+                                (v.1[a1] * d.0[a2], v.0[a1] * d.1[a2], v.0[a1] * d.0[a2])
+                            };
+                            let (xa, ea, va) = grad(la);
+                            let (xb, eb, vb) = grad(lb);
+                            let (g11, g12) = (metric.g11[(q1, q2)], metric.g12[(q1, q2)]);
+                            let (g22, g0) = (metric.g22[(q1, q2)], metric.g0[(q1, q2)]);
+                            sum += g11 * xa * xb
+                                + g12 * (xa * eb + ea * xb)
+                                + g22 * ea * eb
+                                + g0 * va * vb;
+                        }
+                    }
+                    sum
+                });
+                let kbb = k.select_rows(&boundary).select_columns(&boundary);
+                let kib = k.select_rows(&interior).select_columns(&boundary);
+                let kii = k.select_rows(&interior).select_columns(&interior);
+                let schur = kbb - kib.transpose() * kii.cholesky().unwrap().solve(&kib);
+                let scale = schur.amax();
+                for i in 0..boundary.len() {
+                    for j in 0..=i {
+                        let diff = (kernel.schur(i, j) - schur[(i, j)]).abs();
+                        assert!(diff < 1e-12 * scale, "p {p}, ({i}, {j}): {diff:e}");
+                    }
+                }
+            }
+        }
+    }
+}

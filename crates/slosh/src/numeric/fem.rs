@@ -9,8 +9,9 @@
 //! *Liquid Sloshing Dynamics*, §2.2; the factor π of the θ integral cancels). For m ≥ 1, φ = 0 on the axis.
 //!
 //! φ is expanded in tensor-product Lagrange polynomials of degree p on Gauss–Lobatto–Legendre nodes in each element
-//! (Karniadakis & Sherwin 2005, ch. 4), integrated with (p + 2)² Gauss points. Two exact eliminations (static
-//! condensation, Guyan's reduction in structural terms) then leave only free-surface unknowns:
+//! (Karniadakis & Sherwin 2005, ch. 4), integrated with (p + 2)² Gauss points; each element matrix is built by sum
+//! factorisation, O(p⁵) ([`super::element`]). Two exact eliminations (static condensation, Guyan's reduction in
+//! structural terms) then leave only free-surface unknowns:
 //! 1. per element, the (p − 1)² interior ("bubble") unknowns, which couple only within the element;
 //! 2. globally, every unknown not on Γ, by a banded Cholesky factorisation stopped before the free-surface rows,
 //!    whose untouched trailing block is then the Schur complement S = K_ΓΓ − K_ΓI K_II⁻¹ K_IΓ (the discrete

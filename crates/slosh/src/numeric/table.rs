@@ -12,7 +12,10 @@
 //! interpolant and the solution there ([`TableError`]); the local cubic's error is largest near the midpoints, so
 //! this is the table's interpolation error (tested against direct solves at other fills). The solver's own error
 //! estimate is added to it.
+//!
+//! The fills are solved on all cores (rayon), each on its own; the table does not depend on the number of threads.
 
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::{InputError, require_positive};
@@ -108,9 +111,17 @@ impl FillTable {
                 e.height_m = e.height_m.max(err.height_from_surface_m);
             }
         };
+        // Every fill is an independent, deterministic solve: solved on all cores, then read in order, so the table
+        // is the same bit for bit whatever the number of threads (tested).
+        let solve_all = |hs: &[f64]| -> Vec<Result<super::NumericModel, InputError>> {
+            hs.par_iter()
+                .with_max_len(1)
+                .map(|&h| solver.model(tank, unit(h)))
+                .collect()
+        };
         let mut solver_error = error;
-        for &h in &heights {
-            let numeric = solver.model(tank, unit(h))?;
+        for numeric in solve_all(&heights) {
+            let numeric = numeric?;
             absorb(&mut solver_error, &numeric);
             rows.push(flatten(&numeric.model));
         }
@@ -121,9 +132,11 @@ impl FillTable {
             n_modes: solver.n_modes(),
             error,
         };
-        for k in 0..nodes - 1 {
-            let h = lo + step * (k as f64 + 0.5);
-            let exact = solver.model(tank, unit(h))?;
+        let midpoints: Vec<f64> = (0..nodes - 1)
+            .map(|k| lo + step * (k as f64 + 0.5))
+            .collect();
+        for (&h, exact) in midpoints.iter().zip(solve_all(&midpoints)) {
+            let exact = exact?;
             absorb(&mut solver_error, &exact);
             let interpolated = table.model_at(h, 1.0, 1.0)?;
             let m = exact.model.liquid_mass_kg;
@@ -221,5 +234,37 @@ impl FillTable {
             damping: Default::default(),
             fixed_inertia_kg_m2: value(4 * self.n_modes + 1) * rho,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::numeric::Resolution;
+
+    /// The table built on one thread and on two is the same bit for bit: nodes, midpoint errors and bound.
+    #[test]
+    fn same_table_on_any_number_of_threads() {
+        let solver = AxisymmetricSolver::new(3)
+            .and_then(|s| s.with_resolution(Resolution::fast(3)))
+            .unwrap();
+        let tank = AxisymmetricTank::capsule(0.5, 0.4).unwrap();
+        let build = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| FillTable::build(&solver, &tank, 0.05, 1.3, 6).unwrap())
+        };
+        let (one, two) = (build(1), build(2));
+        let bits = |t: &FillTable| -> Vec<Vec<u64>> {
+            t.rows
+                .iter()
+                .map(|r| r.iter().map(|v| v.to_bits()).collect())
+                .collect()
+        };
+        assert_eq!(bits(&one), bits(&two));
+        assert_eq!(one.error, two.error);
+        assert_eq!(one.heights, two.heights);
     }
 }
