@@ -11,8 +11,8 @@
 //! O(p⁶): sum factorisation (Orszag, *J. Comput. Phys.* 37, 1980; Karniadakis & Sherwin 2005, §4.1.6). Both
 //! sums are matrix products: stage 1, T = P · G (P the pair products at the ξ nodes, np² × nq; G the metric over the
 //! nq × nq points); stage 2, K-blocks = [T_A T_B T_Bᵀ T_C] · W, with W the pair products at the η nodes, which do not
-//! depend on the element and are built once per degree. The same quadrature as before, so the same matrix to
-//! rounding (tested against the quadrature-point loop).
+//! depend on the element and are built once per degree. The same quadrature as a loop over the points, so the
+//! same matrix to rounding (tested against that loop).
 //!
 //! The bubbles (interior unknowns) are then eliminated by a Cholesky factorisation stopped before the boundary
 //! unknowns, in one reused buffer: the trailing block is S_e = K_bb − K_bi K_ii⁻¹ K_ib.
