@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 
 mod batch;
 mod convert;
+mod damping;
 mod flight;
 mod model;
 mod shape;

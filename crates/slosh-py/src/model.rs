@@ -3,7 +3,8 @@
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use slosh::analytic::{CylinderModes, CylinderState};
-use slosh::export::ModelRecord;
+use slosh::damping::DEFAULT_WAVE_AMPLITUDE_OVER_RADIUS;
+use slosh::export::{ErrorRecord, ModelRecord};
 use slosh::fluid::builtin_fluids;
 use slosh::numeric::ModelErrors;
 use slosh::transfer::rational::RationalTf;
@@ -13,6 +14,7 @@ use slosh::units::{Dimension, parse_quantity};
 use slosh::{MechanicalModel, SloshMode};
 
 use crate::convert::{json_text, to_py, value_error};
+use crate::damping::DampingOptions;
 
 /// The equivalent mechanical model of one tank's liquid at one instant (TM 33-306 Fig. 2): a fixed mass and one
 /// spring-mass per lateral slosh mode. SI units; heights `*_from_surface_m` from the undisturbed free surface,
@@ -44,6 +46,14 @@ impl PyModel {
             .map(f)
             .collect::<Vec<_>>()
             .into_pyarray(py)
+    }
+
+    /// The schema's record: with the solver's error estimate inside it for a true-shape solve.
+    fn record(&self) -> ModelRecord {
+        match &self.numeric {
+            Some((error, _, _)) => ModelRecord::with_error(&self.model, error),
+            None => ModelRecord::new(&self.model),
+        }
     }
 
     fn damping(&self, damping_ratio: Option<f64>) -> PyResult<ModalDamping> {
@@ -130,13 +140,13 @@ impl PyModel {
     fn damping_ratio<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         self.column(py, |m| m.damping_ratio)
     }
-    /// The numerical solver's absolute error estimate (same keys as `slosh shape --json`'s `error`); None for the
-    /// analytic cylinder and for models read from a fill table.
+    /// The numerical solver's absolute error estimate with the model's keys (`to_dict()["error"]`, the `error` in
+    /// the `model` of `slosh shape --json`); None for the analytic cylinder and for models read from a fill table.
     #[getter]
     fn error<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
         self.numeric
             .as_ref()
-            .map(|(error, _, _)| to_py(py, error))
+            .map(|(error, _, _)| to_py(py, &ErrorRecord::new(&self.model, error)))
             .transpose()
     }
     /// Polynomial degree and element count of a true-shape solve, else None.
@@ -149,14 +159,15 @@ impl PyModel {
         self.numeric.as_ref().map(|n| n.2)
     }
 
-    /// The model in every height convention, as the CLI writes it (`slosh tank --json`'s model keys, a
-    /// `timeline.json` row's `model`).
+    /// The model in every height convention, as the CLI writes it (the one schema, docs/model-schema.md: the
+    /// `model` of `slosh tank --json` and `slosh shape --json`, a `timeline.json` row's `model`). A true-shape
+    /// solve's error estimate is its `error`, with the model's keys, as in `slosh shape --json`; None otherwise.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, &ModelRecord::new(&self.model))
+        to_py(py, &self.record())
     }
     /// `to_dict()` as JSON text.
     fn to_json(&self) -> PyResult<String> {
-        json_text(&ModelRecord::new(&self.model))
+        json_text(&self.record())
     }
     /// The library's own fields (the `model` of `slosh shape --json`).
     fn raw_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
@@ -298,15 +309,27 @@ impl PyMode {
     }
 }
 
-/// The N-mode model of a flat-bottomed upright cylinder (TM 33-306 Eqs. 22-26).
+/// The N-mode model of a flat-bottomed upright cylinder (TM 33-306 Eqs. 22-26), damped as `slosh tank` damps it
+/// when a smooth-wall correlation (`wall`, with the liquid's `kinematic_viscosity_m2_s`) or ring `baffles`
+/// (`(height_above_bottom_m, width_m)` each) are given: ζ₁ from the library's correlations, the radius the
+/// tank's.
 #[pyfunction]
-#[pyo3(signature = (tank_radius_m, depth_m, accel_m_s2, density_kg_m3, n_modes=3))]
+#[pyo3(signature = (
+    tank_radius_m, depth_m, accel_m_s2, density_kg_m3, n_modes=3, *, wall=None, kinematic_viscosity_m2_s=None,
+    baffles=Vec::new(), wave_amplitude_over_radius=DEFAULT_WAVE_AMPLITUDE_OVER_RADIUS
+))]
+#[allow(clippy::too_many_arguments)] // one Python signature: the damping options are keywords
 pub fn cylinder_model(
+    py: Python<'_>,
     tank_radius_m: f64,
     depth_m: f64,
     accel_m_s2: f64,
     density_kg_m3: f64,
     n_modes: usize,
+    wall: Option<String>,
+    kinematic_viscosity_m2_s: Option<f64>,
+    baffles: Vec<(f64, f64)>,
+    wave_amplitude_over_radius: f64,
 ) -> PyResult<PyModel> {
     let state = CylinderState {
         radius_m: tank_radius_m,
@@ -314,10 +337,17 @@ pub fn cylinder_model(
         accel_m_s2,
         density_kg_m3,
     };
-    CylinderModes::new(n_modes)
+    let mut model = CylinderModes::new(n_modes)
         .and_then(|modes| modes.model(state))
-        .map(PyModel::new)
-        .map_err(value_error)
+        .map_err(value_error)?;
+    DampingOptions {
+        wall,
+        kinematic_viscosity_m2_s,
+        baffles,
+        wave_amplitude_over_radius,
+    }
+    .apply(py, &mut model, tank_radius_m)?;
+    Ok(PyModel::new(model))
 }
 
 /// A quantity written with its unit ("25.5in", "0.0548g", "90.48lbm/ft3") in SI, as the CLI reads it.

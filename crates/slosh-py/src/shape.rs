@@ -6,10 +6,12 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
+use slosh::damping::DEFAULT_WAVE_AMPLITUDE_OVER_RADIUS;
 use slosh::geometry::Fill;
 use slosh::numeric::{AxisymmetricSolver, AxisymmetricTank, End, FillTable, TankState};
 
 use crate::convert::{to_py, value_error};
+use crate::damping::DampingOptions;
 use crate::model::PyModel;
 
 /// An axisymmetric tank contour, z up from its lowest point (the numerical solver's input, `slosh shape --kind`).
@@ -142,10 +144,16 @@ fn fill(
 }
 
 /// The model of any axisymmetric tank at one fill by the numerical solver (what `slosh shape` computes), with its
-/// error estimate in `.error` (degrees p and p + 2).
+/// error estimate in `.error` (degrees p and p + 2). Damped as `slosh shape` damps it when a smooth-wall
+/// correlation (`wall`, with `kinematic_viscosity_m2_s`) or ring `baffles` (`(height_above_bottom_m, width_m)`
+/// each) are given, with the tank's largest radius.
 #[pyfunction]
-#[pyo3(signature = (tank, accel_m_s2, density_kg_m3, *, fill_height_m=None, liquid_mass_kg=None, liquid_volume_m3=None, n_modes=3))]
-#[allow(clippy::too_many_arguments)] // one Python signature: the fill is given by keyword
+#[pyo3(signature = (
+    tank, accel_m_s2, density_kg_m3, *, fill_height_m=None, liquid_mass_kg=None, liquid_volume_m3=None, n_modes=3,
+    wall=None, kinematic_viscosity_m2_s=None, baffles=Vec::new(),
+    wave_amplitude_over_radius=DEFAULT_WAVE_AMPLITUDE_OVER_RADIUS
+))]
+#[allow(clippy::too_many_arguments)] // one Python signature: the fill and the damping are given by keyword
 pub fn shape_model(
     py: Python<'_>,
     tank: &PyTankShape,
@@ -155,7 +163,17 @@ pub fn shape_model(
     liquid_mass_kg: Option<f64>,
     liquid_volume_m3: Option<f64>,
     n_modes: usize,
+    wall: Option<String>,
+    kinematic_viscosity_m2_s: Option<f64>,
+    baffles: Vec<(f64, f64)>,
+    wave_amplitude_over_radius: f64,
 ) -> PyResult<PyModel> {
+    let damping = DampingOptions {
+        wall,
+        kinematic_viscosity_m2_s,
+        baffles,
+        wave_amplitude_over_radius,
+    };
     let state = TankState {
         fill: fill(fill_height_m, liquid_mass_kg, liquid_volume_m3)?,
         accel_m_s2,
@@ -166,8 +184,10 @@ pub fn shape_model(
     let numeric = py
         .detach(|| solver.model(tank, state))
         .map_err(value_error)?;
+    let mut model = numeric.model;
+    damping.apply(py, &mut model, tank.max_radius_m())?;
     Ok(PyModel {
-        model: numeric.model,
+        model,
         numeric: Some((numeric.error, numeric.degree, numeric.elements)),
     })
 }

@@ -1,5 +1,7 @@
 """One tank: the Python models equal the CLI's JSON bit for bit (float ==, which is bitwise for finite values)."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -53,6 +55,21 @@ def test_batch_broadcasts_and_names_the_bad_state():
         slosh.cylinder_batch(1.0, [0.5, 0.6, -1.0], 1.0, 1000.0)
 
 
+def keys(value):
+    """The key structure of a JSON value: dicts by key, lists by element, leaves as None."""
+    if isinstance(value, dict):
+        return {key: keys(item) for key, item in value.items()}
+    if isinstance(value, list):
+        return [keys(item) for item in value]
+    return None
+
+
+def test_cylinder_model_has_the_cli_key_structure(cli_json):
+    cli = cli_json(*tank_args(*TANKS[0]))
+    record = slosh.cylinder_model(*TANKS[0][:4], n_modes=TANKS[0][4]).to_dict()
+    assert keys(record) == keys(cli["model"]) and record["error"] is None
+
+
 SHAPES = [
     ("sphere", lambda: slosh.TankShape.sphere(1.0), ["--kind", "sphere", "--diameter", "2m"], 0.8),
     ("capsule", lambda: slosh.TankShape.capsule(0.6477, 0.5), ["--kind", "capsule", "--diameter", "1.2954m",
@@ -66,11 +83,12 @@ def test_true_shape_equals_cli_shape_json(name, make, args, fill, cli_json):
                    "--surface-tension", "0.07N/m", "--modes", "3", "--json")
     report = cli[0] if isinstance(cli, list) else cli
     model = slosh.shape_model(make(), 1.0, 1000.0, fill_height_m=fill, n_modes=3)
-    # The model record is the one schema's. The CLI's carries the solver's error estimate inside it; the Python
-    # record leaves it to `model.error` (its `error` key is None), so that key is not compared.
-    for key, value in model.to_dict().items():
-        if key != "error":
-            assert report["model"][key] == value, key
+    # The one schema: the same nesting as the CLI's (the solver's error estimate inside the model, with the
+    # model's keys), and the same values bit for bit.
+    record = model.to_dict()
+    assert keys(record) == keys(report["model"])
+    assert record["error"] is not None and model.error == record["error"]
+    assert record == report["model"]
     assert (model.degree, model.elements) == (report["solver"]["degree"], report["solver"]["elements"])
 
 
@@ -104,3 +122,69 @@ def test_stubs_name_every_native_item():
     declared = set(re.findall(r"^(?:class|def) (\w+)", stub, flags=re.M)) | {"__version__"}
     public = {name for name in dir(native) if not name.startswith("_")} | {"__version__"}
     assert public == declared
+
+
+# The damping options: `slosh tank`/`slosh shape`'s --damping, --baffle and --wave-amplitude, as keywords with the
+# library's names (a wall correlation's label, baffles as (height_above_bottom_m, width_m), the wave amplitude over
+# the radius). Each case: the CLI flags and the Python keywords for the memo's 51-in tank at midcourse (radius
+# 0.6477 m, depth 0.8458 m).
+NU_M2_S = 3.6e-7
+DAMPED = [
+    ("smooth-wall", ["--damping", "smooth-wall"], dict(wall="cylinder_mikishev_dorozhkin")),
+    ("stephens", ["--damping", "stephens"], dict(wall="cylinder_stephens")),
+    ("baffle", ["--baffle", "0.5m:0.08m"], dict(baffles=[(0.5, 0.08)])),
+    ("wall-two-baffles-amplitude", ["--damping", "smooth-wall", "--baffle", "0.5m:0.08m", "--baffle", "0.7m:0.05m",
+                                    "--wave-amplitude", "0.03m"],
+     dict(wall="cylinder_mikishev_dorozhkin", baffles=[(0.5, 0.08), (0.7, 0.05)],
+          wave_amplitude_over_radius=0.03 / 0.6477)),
+]
+
+
+@pytest.mark.parametrize("name,flags,keywords", DAMPED, ids=[d[0] for d in DAMPED])
+def test_cylinder_damping_equals_cli_tank_json(name, flags, keywords, cli_json):
+    tank = TANKS[0]
+    cli = cli_json(*tank_args(*tank), "--viscosity", f"{NU_M2_S!r}m2/s", *flags)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        model = slosh.cylinder_model(*tank[:4], n_modes=tank[4], kinematic_viscosity_m2_s=NU_M2_S, **keywords)
+    record = model.to_dict()
+    assert keys(record) == keys(cli["model"])
+    assert record == cli["model"]
+    assert record["modes"][0]["damping_ratio"] > 0.0 and record["damping"]["modes_damped"] == 1
+    assert list(model.damping_ratio[1:]) == [0.0, 0.0]
+    for warning in caught:
+        assert str(warning.message) in cli["warnings"], str(warning.message)
+
+
+def test_sphere_damping_equals_cli_shape_json(cli_json):
+    water = next(f for f in slosh.fluids() if f["name"] == "water")
+    cli = cli_json("shape", "--kind", "sphere", "--diameter", "2m", "--fill-height", "0.8m", "--accel", "1m/s2",
+                   "--fluid", "water", "--density", "1000kg/m3", "--surface-tension", "0.07N/m", "--modes", "3",
+                   "--damping", "smooth-wall", "--baffle", "0.6m:0.1m", "--json")
+    report = cli[0] if isinstance(cli, list) else cli
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        model = slosh.shape_model(slosh.TankShape.sphere(1.0), 1.0, 1000.0, fill_height_m=0.8, n_modes=3,
+                                  wall="sphere_mikishev_dorozhkin",
+                                  kinematic_viscosity_m2_s=water["kinematic_viscosity_m2_s"], baffles=[(0.6, 0.1)])
+    record = model.to_dict()
+    assert keys(record) == keys(report["model"])
+    assert record == report["model"]
+    assert record["damping"]["wall"] == "sphere_mikishev_dorozhkin" and record["damping"]["baffles_total"] == 1
+
+
+def test_no_damping_options_is_the_undamped_model():
+    tank = TANKS[0]
+    plain = slosh.cylinder_model(*tank[:4], n_modes=3).to_dict()
+    assert slosh.cylinder_model(*tank[:4], n_modes=3, baffles=[], wall=None).to_dict() == plain
+    assert all(m["damping_ratio"] == 0.0 for m in plain["modes"])
+
+
+def test_damping_errors_name_the_option():
+    tank = TANKS[0]
+    with pytest.raises(ValueError, match=r"^wall = 'smooth-wall': unknown \(known: cylinder_mikishev_dorozhkin, "):
+        slosh.cylinder_model(*tank[:4], wall="smooth-wall", kinematic_viscosity_m2_s=NU_M2_S)
+    with pytest.raises(ValueError, match=r"^kinematic_viscosity_m2_s: missing"):
+        slosh.cylinder_model(*tank[:4], wall="cylinder_stephens")
+    with pytest.raises(ValueError, match=r"baffle width_m"):
+        slosh.cylinder_model(*tank[:4], baffles=[(0.5, 0.7)])

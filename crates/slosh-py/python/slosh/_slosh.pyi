@@ -70,16 +70,18 @@ class MechanicalModel:
     @property
     def damping_ratio(self) -> npt.NDArray[np.float64]: ...
     @property
-    def error(self) -> dict[str, Any] | None: ...
+    def error(self) -> dict[str, Any] | None:
+        """A true-shape solve's absolute error estimate, with the model's keys (`to_dict()["error"]`)."""
     @property
     def degree(self) -> int | None: ...
     @property
     def elements(self) -> int | None: ...
     def to_dict(self) -> dict[str, Any]:
-        """The model keys of `slosh tank --json` (every height convention)."""
+        """The one model schema (docs/model-schema.md): the `model` of `slosh tank --json` and `slosh shape --json`,
+        every height convention; a true-shape solve's error estimate nested in it as `error` (else None)."""
     def to_json(self) -> str: ...
     def raw_dict(self) -> dict[str, Any]:
-        """The library's own fields (`slosh shape --json`'s `model`)."""
+        """The library's own fields of `MechanicalModel`, unflattened."""
     def state_space(self, damping_ratio: float | None = None) -> dict[str, Any]: ...
     def transfer_function(
         self, reaction: str = "force", excitation: str = "acceleration", damping_ratio: float | None = None
@@ -175,8 +177,17 @@ class Stability:
     def loop_model(self, index: int) -> dict[str, Any]: ...
 
 def cylinder_model(
-    tank_radius_m: float, depth_m: float, accel_m_s2: float, density_kg_m3: float, n_modes: int = 3
-) -> MechanicalModel: ...
+    tank_radius_m: float, depth_m: float, accel_m_s2: float, density_kg_m3: float, n_modes: int = 3, *,
+    wall: str | None = None, kinematic_viscosity_m2_s: float | None = None,
+    baffles: list[tuple[float, float]] = [], wave_amplitude_over_radius: float = 0.1,
+) -> MechanicalModel:
+    """The flat cylinder's model (memo Eqs. 22-26), damped as `slosh tank --damping/--baffle` damps it.
+
+    `wall`: a smooth-wall correlation, "cylinder_mikishev_dorozhkin", "cylinder_stephens" or
+    "sphere_mikishev_dorozhkin", which needs the liquid's `kinematic_viscosity_m2_s`; `baffles`: flat ring
+    baffles as `(height_above_bottom_m, width_m)`; `wave_amplitude_over_radius`: the wave amplitude at the wall
+    over the tank radius for the baffles' damping (Miles 1958). The correlations' validity warnings are
+    `UserWarning`s."""
 def cylinder_batch(
     tank_radius_m: npt.NDArray[np.float64], depth_m: npt.NDArray[np.float64], accel_m_s2: npt.NDArray[np.float64],
     density_kg_m3: npt.NDArray[np.float64], n_modes: int = 3,
@@ -184,7 +195,11 @@ def cylinder_batch(
 def shape_model(
     tank: TankShape, accel_m_s2: float, density_kg_m3: float, *, fill_height_m: float | None = None,
     liquid_mass_kg: float | None = None, liquid_volume_m3: float | None = None, n_modes: int = 3,
-) -> MechanicalModel: ...
+    wall: str | None = None, kinematic_viscosity_m2_s: float | None = None,
+    baffles: list[tuple[float, float]] = [], wave_amplitude_over_radius: float = 0.1,
+) -> MechanicalModel:
+    """Any axisymmetric tank by the numerical solver (`slosh shape`), with its error estimate; the damping
+    options as `cylinder_model`'s, applied with the tank's largest radius as `slosh shape` applies them."""
 def quantity(text: str, dimension: str) -> float: ...
 def fluids() -> list[dict[str, Any]]: ...
 def presets() -> list[tuple[str, str]]: ...
