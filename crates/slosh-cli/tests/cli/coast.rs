@@ -7,34 +7,13 @@ use super::common::*;
 use serde_json::Value;
 
 /// A damped fuel tank, a coast first, a normal burn and a 1-N burn at Bo ≈ 3.
-const MISSION: &str = r#"[mission]
-name = "damped"
-
-[[vehicle.mass_item]]
-name = "bus"
-mass = "1000kg"
-
-[[tank]]
-name = "fuel"
-role = "fuel"
-fluid = "a50"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "500kg"
-damping = "smooth_wall"
-
-[[tank]]
-name = "ox"
-role = "oxidizer"
-fluid = "n2o4"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "900kg"
-
-[[engine]]
-name = "main"
-thrust = "4000N"
-isp = "300s"
-mixture_ratio = 1.6
-
+const MISSION: &str = concat!(
+    mission_header!("damped"),
+    fuel_tank!(),
+    "damping = \"smooth_wall\"\n",
+    ox_tank!(cylinder, "900kg"),
+    main_engine!(),
+    r#"
 [[maneuver]]
 name = "cruise"
 kind = "coast"
@@ -50,7 +29,8 @@ name = "trickle"
 engine = "main"
 thrust = "1N"
 end = { burn_time = "100s" }
-"#;
+"#
+);
 
 #[test]
 fn the_cruise_preset_reports_its_coast_outside_the_model() {

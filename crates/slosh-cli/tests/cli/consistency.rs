@@ -176,38 +176,18 @@ mixture_ratio = 1.6
 #[test]
 fn one_maneuver_is_one_maneuver() {
     let dir = scratch("plural");
-    let mission = r#"[mission]
-name = "one"
-
-[[vehicle.mass_item]]
-name = "bus"
-mass = "1000kg"
-
-[[tank]]
-name = "fuel"
-role = "fuel"
-fluid = "a50"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "500kg"
-
-[[tank]]
-name = "ox"
-role = "oxidizer"
-fluid = "n2o4"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "900kg"
-
-[[engine]]
-name = "main"
-thrust = "4000N"
-isp = "300s"
-mixture_ratio = 1.6
-
+    let mission = concat!(
+        mission_header!("one"),
+        fuel_tank!(),
+        ox_tank!(cylinder, "900kg"),
+        main_engine!(),
+        r#"
 [[maneuver]]
 name = "burn"
 engine = "main"
 end = { burn_time = "20s" }
-"#;
+"#,
+    );
     std::fs::write(dir.join("m.toml"), mission).unwrap();
     let out = slosh_in(&dir, &["fly", "m.toml", "--out", "o", "--step", "5s"]);
     let text = String::from_utf8_lossy(&out.stdout);

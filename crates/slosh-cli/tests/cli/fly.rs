@@ -16,38 +16,18 @@ fn entries(dir: &Path) -> Vec<String> {
     names
 }
 
-const MISSION: &str = r#"[mission]
-name = "small"
-
-[[vehicle.mass_item]]
-name = "bus"
-mass = "1000kg"
-
-[[tank]]
-name = "fuel"
-role = "fuel"
-fluid = "a50"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "500kg"
-
-[[tank]]
-name = "ox"
-role = "oxidizer"
-fluid = "n2o4"
-shape = { kind = "capsule", diameter = "1m", cylinder_length = "0.5m" }
-load_mass = "800kg"
-
-[[engine]]
-name = "main"
-thrust = "4000N"
-isp = "300s"
-mixture_ratio = 1.6
-
+const MISSION: &str = concat!(
+    mission_header!("small"),
+    fuel_tank!(),
+    ox_tank!(capsule, "800kg"),
+    main_engine!(),
+    r#"
 [[maneuver]]
 name = "burn"
 engine = "main"
 end = { delta_v = "100m/s" }
-"#;
+"#,
+);
 
 #[test]
 fn default_run_flies_voyager_1973_into_slosh_out() {

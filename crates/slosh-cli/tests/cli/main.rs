@@ -2,6 +2,8 @@
 //! command: outputs against independent checks, and bad input exits 2 with one line, never 101 (a panic).
 
 mod common;
+#[macro_use]
+mod fixtures;
 
 mod coast;
 mod compare;

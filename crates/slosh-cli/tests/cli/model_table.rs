@@ -10,27 +10,11 @@ use std::path::Path;
 
 /// A low-thrust settling burn (Bo <= 10 in both tanks throughout) and a main burn to depletion (the fuel tank dry at
 /// cut-off).
-const MISSION: &str = r#"[mission]
-name = "table"
-
-[[vehicle.mass_item]]
-name = "bus"
-mass = "1000kg"
-
-[[tank]]
-name = "fuel"
-role = "fuel"
-fluid = "a50"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "500kg"
-
-[[tank]]
-name = "ox"
-role = "oxidizer"
-fluid = "n2o4"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "900kg"
-
+const MISSION: &str = concat!(
+    mission_header!("table"),
+    fuel_tank!(),
+    ox_tank!(cylinder, "900kg"),
+    r#"
 [[engine]]
 name = "vernier"
 thrust = "1N"
@@ -52,7 +36,8 @@ end = { burn_time = "10s" }
 name = "burn"
 engine = "main"
 end = { depleted = true }
-"#;
+"#,
+);
 
 /// timeline.csv as rows of column name -> text.
 fn timeline(dir: &Path) -> Vec<HashMap<String, String>> {

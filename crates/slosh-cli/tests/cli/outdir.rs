@@ -38,33 +38,12 @@ fn names(dir: &Path) -> Vec<String> {
     names
 }
 
-const TWO_BURNS: &str = r#"[mission]
-name = "small"
-
-[[vehicle.mass_item]]
-name = "bus"
-mass = "1000kg"
-
-[[tank]]
-name = "fuel"
-role = "fuel"
-fluid = "a50"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "500kg"
-
-[[tank]]
-name = "ox"
-role = "oxidizer"
-fluid = "n2o4"
-shape = { kind = "equivalent_cylinder", diameter = "1m", volume = "1m3" }
-load_mass = "800kg"
-
-[[engine]]
-name = "main"
-thrust = "4000N"
-isp = "300s"
-mixture_ratio = 1.6
-
+const TWO_BURNS: &str = concat!(
+    mission_header!("small"),
+    fuel_tank!(),
+    ox_tank!(cylinder, "800kg"),
+    main_engine!(),
+    r#"
 [[maneuver]]
 name = "first"
 engine = "main"
@@ -74,7 +53,8 @@ end = { delta_v = "50m/s" }
 name = "second"
 engine = "main"
 end = { delta_v = "50m/s" }
-"#;
+"#,
+);
 
 /// The old run: two burns, with timeline.json. The new run: one burn, without it (so a mix would show an old plot
 /// or an old timeline.json beside new files).
