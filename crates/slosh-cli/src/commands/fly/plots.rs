@@ -33,7 +33,6 @@ pub fn figures(
     units: UnitSystem,
     loop_damping_ratio: Option<f64>,
 ) -> Vec<FlyFigure> {
-    let n_tanks = mission.tanks.len();
     let mut out = Vec::new();
     for (k, maneuver) in mission.maneuvers.iter().enumerate() {
         if maneuver.burn().is_none() {
@@ -42,89 +41,155 @@ pub fn figures(
         // Rows are ordered by maneuver, then time, then tank: one maneuver is one contiguous run.
         let start = timeline.rows.partition_point(|row| row.maneuver < k);
         let end = timeline.rows.partition_point(|row| row.maneuver <= k);
-        let rows = &timeline.rows[start..end];
-        let prefix = format!("{:02}-{}", k + 1, file_safe(&maneuver.name));
-        let mut push = |quantity: &str, caption: String, figure: Figure| {
-            out.push(FlyFigure {
-                maneuver: k,
-                stem: format!("{prefix}-{quantity}"),
-                caption,
-                figure,
-            });
+        let burn = Burn {
+            mission,
+            timeline,
+            k,
+            rows: &timeline.rows[start..end],
+            units,
         };
-        let title = |what: &str| format!("{}: {what}", maneuver.name);
-        let (mass, length, speed) = (units.mass(), units.length(), units.speed());
-
-        // The vehicle's quantities repeat on every tank's row; tank 0's rows carry them once.
-        let vehicle =
-            |value: &dyn Fn(&TimelineRow) -> f64| curve(rows.iter().filter(|r| r.tank == 0), value);
-        push(
-            "delta-v",
-            "Velocity increment from ignition (rocket equation).".into(),
-            Figure::new(title("ΔV"), TIME_LABEL, format!("ΔV ({})", speed.label)).with_series(
-                Series::new("ΔV", vehicle(&|r| speed.of(r.dv_m_s)), Style::Line),
-            ),
+        let mut made = vec![
+            burn.delta_v(),
+            burn.vehicle_mass(),
+            burn.propellant_mass(),
+            burn.depth(),
+            burn.omega(),
+            burn.damping(loop_damping_ratio),
+        ];
+        for role in [Role::Fuel, Role::Oxidizer] {
+            made.extend(burn.role_figures(role));
+        }
+        let prefix = format!("{:02}-{}", k + 1, file_safe(&maneuver.name));
+        out.extend(
+            made.into_iter()
+                .map(|(quantity, caption, figure)| FlyFigure {
+                    maneuver: k,
+                    stem: format!("{prefix}-{quantity}"),
+                    caption,
+                    figure,
+                }),
         );
-        push(
-            "vehicle-mass",
+    }
+    out
+}
+
+/// One figure before it is named: its quantity (the stem's last part), caption and figure.
+type Made = (String, String, Figure);
+
+/// One burn: maneuver `k` of the mission and its contiguous run of timeline rows.
+struct Burn<'a> {
+    mission: &'a Mission,
+    timeline: &'a Timeline,
+    k: usize,
+    rows: &'a [TimelineRow],
+    units: UnitSystem,
+}
+
+impl Burn<'_> {
+    fn title(&self, what: &str) -> String {
+        format!("{}: {what}", self.mission.maneuvers[self.k].name)
+    }
+
+    /// The vehicle's quantities repeat on every tank's row; tank 0's rows carry them once.
+    fn vehicle(&self, value: &dyn Fn(&TimelineRow) -> f64) -> Vec<(f64, f64)> {
+        curve(self.rows.iter().filter(|r| r.tank == 0), value)
+    }
+
+    /// One series per tank.
+    fn per_tank(&self, value: &dyn Fn(&TimelineRow) -> f64) -> Vec<Series> {
+        self.mission
+            .tanks
+            .iter()
+            .enumerate()
+            .map(|(i, tank)| {
+                Series::new(
+                    format!("{} ({})", tank.name, tank.role.as_str()),
+                    curve(self.rows.iter().filter(|r| r.tank == i), value),
+                    line_for(tank.role),
+                )
+            })
+            .collect()
+    }
+
+    fn delta_v(&self) -> Made {
+        let speed = self.units.speed();
+        (
+            "delta-v".into(),
+            "Velocity increment from ignition (rocket equation).".into(),
+            Figure::new(
+                self.title("ΔV"),
+                TIME_LABEL,
+                format!("ΔV ({})", speed.label),
+            )
+            .with_series(Series::new(
+                "ΔV",
+                self.vehicle(&|r| speed.of(r.dv_m_s)),
+                Style::Line,
+            )),
+        )
+    }
+
+    fn vehicle_mass(&self) -> Made {
+        let mass = self.units.mass();
+        (
+            "vehicle-mass".into(),
             "Vehicle mass.".into(),
             Figure::new(
-                title("vehicle mass"),
+                self.title("vehicle mass"),
                 TIME_LABEL,
                 format!("vehicle mass ({})", mass.label),
             )
             .with_series(Series::new(
                 "vehicle",
-                vehicle(&|r| mass.of(r.vehicle_mass_kg)),
+                self.vehicle(&|r| mass.of(r.vehicle_mass_kg)),
                 Style::Line,
             )),
-        );
-        let per_tank = |value: &dyn Fn(&TimelineRow) -> f64| -> Vec<Series> {
-            (0..n_tanks)
-                .map(|i| {
-                    let tank = &mission.tanks[i];
-                    Series::new(
-                        format!("{} ({})", tank.name, tank.role.as_str()),
-                        curve(rows.iter().filter(|r| r.tank == i), value),
-                        line_for(tank.role),
-                    )
-                })
-                .collect()
-        };
-        push(
-            "propellant-mass",
+        )
+    }
+
+    fn propellant_mass(&self) -> Made {
+        let mass = self.units.mass();
+        (
+            "propellant-mass".into(),
             "Fuel and oxidizer mass in each tank.".into(),
             with_all(
                 Figure::new(
-                    title("propellant mass"),
+                    self.title("propellant mass"),
                     TIME_LABEL,
                     format!("liquid mass ({})", mass.label),
                 ),
-                per_tank(&|r| mass.of(r.liquid_mass_kg)),
+                self.per_tank(&|r| mass.of(r.liquid_mass_kg)),
             ),
-        );
-        push(
-            "depth",
+        )
+    }
+
+    fn depth(&self) -> Made {
+        let length = self.units.length();
+        (
+            "depth".into(),
             "Liquid depth in each tank's equivalent cylinder (memo Fig. 1).".into(),
             with_all(
                 Figure::new(
-                    title("liquid depth"),
+                    self.title("liquid depth"),
                     TIME_LABEL,
                     format!("depth ({})", length.label),
                 ),
-                per_tank(&|r| length.of(r.depth_m)),
+                self.per_tank(&|r| length.of(r.depth_m)),
             ),
-        );
+        )
+    }
+
+    fn omega(&self) -> Made {
         let mut omega = Figure::new(
-            title("natural frequencies"),
+            self.title("natural frequencies"),
             TIME_LABEL,
             "ω_n (rad/s)".to_string(),
         );
-        for (i, tank) in mission.tanks.iter().enumerate() {
-            for n in 0..timeline.n_modes {
+        for (i, tank) in self.mission.tanks.iter().enumerate() {
+            for n in 0..self.timeline.n_modes {
                 omega = omega.with_series(Series::new(
                     format!("{} ω{}", tank.name, n + 1),
-                    curve(rows.iter().filter(|r| r.tank == i), &|r| {
+                    curve(self.rows.iter().filter(|r| r.tank == i), &|r| {
                         of_model(r, |m| m.modes[n].omega_rad_s)
                     }),
                     line_for(tank.role),
@@ -132,79 +197,86 @@ pub fn figures(
             }
         }
         // The summary's extremes are refined on the closed form between samples, so they are drawn as points.
-        let extremes = timeline.maneuvers[k]
+        let extremes = self.timeline.maneuvers[self.k]
             .tanks
             .iter()
             .filter_map(|t| t.omega_1.as_ref())
             .flat_map(|w| [(w.min_t_s, w.min_rad_s), (w.max_t_s, w.max_rad_s)])
             .collect();
         omega = omega.with_series(Series::new("ω₁ min, max", extremes, Style::Markers));
-        push(
-            "omega",
+        (
+            "omega".into(),
             "Natural frequency of every lateral mode in every tank (memo Eqs. 11, 22).".into(),
             omega,
-        );
+        )
+    }
+
+    fn damping(&self, loop_damping_ratio: Option<f64>) -> Made {
         let (caption, figure) = damping_figure(
             Figure::new(
-                title("first-mode damping ratio"),
+                self.title("first-mode damping ratio"),
                 TIME_LABEL,
                 "ζ₁ (-)".to_string(),
             ),
-            per_tank(&|r| of_model(r, |m| m.modes[0].damping_ratio)),
+            self.per_tank(&|r| of_model(r, |m| m.modes[0].damping_ratio)),
             loop_damping_ratio,
-            timeline.maneuvers[k].burn_time_s,
+            self.timeline.maneuvers[self.k].burn_time_s,
         );
-        push("damping_1", caption, figure);
-        for role in [Role::Fuel, Role::Oxidizer] {
-            let tanks: Vec<usize> = (0..n_tanks)
-                .filter(|&i| mission.tanks[i].role == role)
-                .collect();
-            if tanks.is_empty() {
-                continue;
-            }
-            let name = role.as_str();
-            push(
-                &format!("masses-{name}"),
+        ("damping_1".into(), caption, figure)
+    }
+
+    /// The masses and heights figures of the tanks of one role; none when the mission has no such tank.
+    fn role_figures(&self, role: Role) -> Vec<Made> {
+        let tanks: Vec<usize> = (0..self.mission.tanks.len())
+            .filter(|&i| self.mission.tanks[i].role == role)
+            .collect();
+        if tanks.is_empty() {
+            return Vec::new();
+        }
+        let name = role.as_str();
+        let (mass, length) = (self.units.mass(), self.units.length());
+        vec![
+            (
+                format!("masses-{name}"),
                 format!("Fixed mass m₀ (Eq. 24) and slosh masses m_n (Eq. 23), {name} tanks."),
                 role_figure(
                     Figure::new(
-                        title(&format!("{name} fixed and slosh masses")),
+                        self.title(&format!("{name} fixed and slosh masses")),
                         TIME_LABEL,
                         format!("mass ({})", mass.label),
                     ),
-                    mission,
-                    rows,
+                    self.mission,
+                    self.rows,
                     &tanks,
-                    timeline.n_modes,
+                    self.timeline.n_modes,
                     mass,
                     |r| of_model(r, |m| m.fixed_mass_kg),
                     |r, n| of_model(r, |m| m.modes[n].mass_kg),
                 ),
-            );
-            push(
-                &format!("heights-{name}"),
+            ),
+            (
+                format!("heights-{name}"),
                 format!(
                     "Heights of the fixed mass h₀ (Eq. 26) and slosh masses h_n (Eq. 25), {name} tanks, \
                      from the free surface, positive up."
                 ),
                 role_figure(
                     Figure::new(
-                        title(&format!("{name} mass heights from the free surface")),
+                        self.title(&format!("{name} mass heights from the free surface")),
                         TIME_LABEL,
                         format!("height from free surface ({})", length.label),
                     ),
-                    mission,
-                    rows,
+                    self.mission,
+                    self.rows,
                     &tanks,
-                    timeline.n_modes,
+                    self.timeline.n_modes,
                     length,
                     |r| of_model(r, |m| m.fixed_height_memo_from_surface_m),
                     |r, n| of_model(r, |m| m.modes[n].height_from_surface_m),
                 ),
-            );
-        }
+            ),
+        ]
     }
-    out
 }
 
 /// The ζ₁ figure. A tank without `damping` in the mission file has ζ₁ = 0, a flat line on the axis: the figure then
