@@ -1,7 +1,7 @@
 //! `report.html` of `slosh fly`: the mission's inputs, the summary table and every figure, on one page
 //! ([`crate::report`]). Values are shown in the units chosen for the plots; the data files stay SI.
 
-use slosh::mission::{EndCondition, ManeuverKind, Mission, TankShape, Timeline};
+use slosh::mission::{EndCondition, Maneuver, ManeuverKind, Mission, TankShape, Timeline};
 
 use crate::commands::fly::plots::FlyFigure;
 use crate::output::display_units::{Scale, UnitSystem};
@@ -98,12 +98,7 @@ fn shape_description(shape: &TankShape, length: Scale) -> String {
 }
 
 fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section {
-    let (mass, length, force) = (units.mass(), units.length(), units.force());
-    let cube = length.factor.powi(3);
-    let (volume_unit, density_unit) = match units {
-        UnitSystem::Si => ("m³", "kg/m³"),
-        UnitSystem::English => ("ft³", "lbm/ft³"),
-    };
+    let mass = units.mass();
     let mut section = Section::new("Inputs");
     section.paragraphs.push(format!(
         "Mission {} from {}. {}",
@@ -116,7 +111,16 @@ fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section 
         num(mass.of(mission.initial_mass_kg())),
         mass.label
     ));
-    section.tables.push(Table {
+    section.tables.push(mass_items_table(mission, units));
+    section.tables.push(tanks_table(mission, units));
+    section.tables.push(engines_table(mission, units));
+    section.tables.push(maneuvers_table(mission, units));
+    section
+}
+
+fn mass_items_table(mission: &Mission, units: UnitSystem) -> Table {
+    let mass = units.mass();
+    Table {
         caption: "Mass items".into(),
         header: vec!["item".into(), format!("mass ({})", mass.label)],
         rows: mission
@@ -124,8 +128,17 @@ fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section 
             .iter()
             .map(|item| vec![item.name.clone(), num(mass.of(item.mass_kg))])
             .collect(),
-    });
-    section.tables.push(Table {
+    }
+}
+
+fn tanks_table(mission: &Mission, units: UnitSystem) -> Table {
+    let (mass, length) = (units.mass(), units.length());
+    let cube = length.factor.powi(3);
+    let (volume_unit, density_unit) = match units {
+        UnitSystem::Si => ("m³", "kg/m³"),
+        UnitSystem::English => ("ft³", "lbm/ft³"),
+    };
+    Table {
         caption: "Tanks: the shape as given and what it is flown on (the memo's equivalent cylinder, Fig. 1, or \
                   the true contour by the numerical solver)"
             .into(),
@@ -173,8 +186,12 @@ fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section 
                 ]
             })
             .collect(),
-    });
-    section.tables.push(Table {
+    }
+}
+
+fn engines_table(mission: &Mission, units: UnitSystem) -> Table {
+    let force = units.force();
+    Table {
         caption: "Engines".into(),
         header: vec![
             "engine".into(),
@@ -194,20 +211,16 @@ fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section 
                 ]
             })
             .collect(),
-    });
-    let names = |items: &[usize]| {
-        items
-            .iter()
-            .map(|&i| mission.mass_items[i].name.as_str())
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    section.tables.push(Table {
+    }
+}
+
+fn maneuvers_table(mission: &Mission, units: UnitSystem) -> Table {
+    Table {
         caption: "Maneuvers, in order".into(),
         header: vec![
             "maneuver".into(),
             "engine".into(),
-            format!("thrust ({})", force.label),
+            format!("thrust ({})", units.force().label),
             "end".into(),
             "jettison before".into(),
             "jettison after".into(),
@@ -215,53 +228,79 @@ fn inputs(mission: &Mission, timeline: &Timeline, units: UnitSystem) -> Section 
         rows: mission
             .maneuvers
             .iter()
-            .map(|m| {
-                let Some(burn) = m.burn() else {
-                    let duration = match &m.kind {
-                        ManeuverKind::Coast(coast) => coast.duration_s,
-                        ManeuverKind::Burn(_) => 0.0,
-                    };
-                    return vec![
-                        m.name.clone(),
-                        "coast".into(),
-                        "0".into(),
-                        format!("coast {} s", num(duration)),
-                        names(&m.jettison_before),
-                        names(&m.jettison_after),
-                    ];
-                };
-                let end = match burn.end {
-                    EndCondition::DeltaV { delta_v_m_s } => {
-                        format!(
-                            "ΔV {} {}",
-                            num(units.speed().of(delta_v_m_s)),
-                            units.speed().label
-                        )
-                    }
-                    EndCondition::BurnTime { burn_time_s } => {
-                        format!("burn {} s", num(burn_time_s))
-                    }
-                    EndCondition::Depleted => "propellant depleted".into(),
-                };
-                vec![
-                    m.name.clone(),
-                    mission.engines[burn.engine].name.clone(),
-                    num(force.of(burn.thrust_n)),
-                    end,
-                    names(&m.jettison_before),
-                    names(&m.jettison_after),
-                ]
-            })
+            .map(|m| maneuver_row(mission, m, units))
             .collect(),
-    });
-    section
+    }
+}
+
+fn maneuver_row(mission: &Mission, m: &Maneuver, units: UnitSystem) -> Vec<String> {
+    let names = |items: &[usize]| {
+        items
+            .iter()
+            .map(|&i| mission.mass_items[i].name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let Some(burn) = m.burn() else {
+        let duration = match &m.kind {
+            ManeuverKind::Coast(coast) => coast.duration_s,
+            ManeuverKind::Burn(_) => 0.0,
+        };
+        return vec![
+            m.name.clone(),
+            "coast".into(),
+            "0".into(),
+            format!("coast {} s", num(duration)),
+            names(&m.jettison_before),
+            names(&m.jettison_after),
+        ];
+    };
+    let end = match burn.end {
+        EndCondition::DeltaV { delta_v_m_s } => {
+            format!(
+                "ΔV {} {}",
+                num(units.speed().of(delta_v_m_s)),
+                units.speed().label
+            )
+        }
+        EndCondition::BurnTime { burn_time_s } => {
+            format!("burn {} s", num(burn_time_s))
+        }
+        EndCondition::Depleted => "propellant depleted".into(),
+    };
+    vec![
+        m.name.clone(),
+        mission.engines[burn.engine].name.clone(),
+        num(units.force().of(burn.thrust_n)),
+        end,
+        names(&m.jettison_before),
+        names(&m.jettison_after),
+    ]
 }
 
 /// `closed_loop_warnings`: those of the closed-loop section, listed here with the flight's own.
 fn summary(timeline: &Timeline, units: UnitSystem, closed_loop_warnings: &[String]) -> Section {
-    let (mass, speed) = (units.mass(), units.speed());
     let mut section = Section::new("Summary");
-    section.tables.push(Table {
+    section.tables.push(flown_table(timeline, units));
+    section.tables.push(omega_table(timeline));
+    match outside_table(timeline) {
+        None => section
+            .paragraphs
+            .push("Every row is inside the gravity-dominated model.".into()),
+        Some(table) => section.tables.push(table),
+    }
+    if timeline.warnings.is_empty() && closed_loop_warnings.is_empty() {
+        section.paragraphs.push("No warnings.".into());
+    }
+    for warning in timeline.warnings.iter().chain(closed_loop_warnings) {
+        section.paragraphs.push(format!("Warning: {warning}"));
+    }
+    section
+}
+
+fn flown_table(timeline: &Timeline, units: UnitSystem) -> Table {
+    let (mass, speed) = (units.mass(), units.speed());
+    Table {
         caption: "Maneuvers as flown".into(),
         header: vec![
             "maneuver".into(),
@@ -287,8 +326,11 @@ fn summary(timeline: &Timeline, units: UnitSystem, closed_loop_warnings: &[Strin
                 ]
             })
             .collect(),
-    });
-    section.tables.push(Table {
+    }
+}
+
+fn omega_table(timeline: &Timeline) -> Table {
+    Table {
         caption: "First-mode frequency ω₁ per tank (times from ignition)".into(),
         header: header(&[
             "maneuver",
@@ -319,7 +361,11 @@ fn summary(timeline: &Timeline, units: UnitSystem, closed_loop_warnings: &[Strin
                 })
             })
             .collect(),
-    });
+    }
+}
+
+/// The intervals outside the model; `None` when every row is inside it.
+fn outside_table(timeline: &Timeline) -> Option<Table> {
     let outside: Vec<Vec<String>> = timeline
         .maneuvers
         .iter()
@@ -340,31 +386,21 @@ fn summary(timeline: &Timeline, units: UnitSystem, closed_loop_warnings: &[Strin
         })
         .collect();
     if outside.is_empty() {
-        section
-            .paragraphs
-            .push("Every row is inside the gravity-dominated model.".into());
-    } else {
-        section.tables.push(Table {
-            caption: "Outside the model: no spring-mass model is given in these intervals (a coast, a dry tank, \
-                      Bo <= 10); the data files leave its cells empty and the plots leave a gap"
-                .into(),
-            header: header(&[
-                "maneuver",
-                "tank",
-                "from (s)",
-                "to (s)",
-                "from, mission time (s)",
-                "to, mission time (s)",
-                "reason",
-            ]),
-            rows: outside,
-        });
+        return None;
     }
-    if timeline.warnings.is_empty() && closed_loop_warnings.is_empty() {
-        section.paragraphs.push("No warnings.".into());
-    }
-    for warning in timeline.warnings.iter().chain(closed_loop_warnings) {
-        section.paragraphs.push(format!("Warning: {warning}"));
-    }
-    section
+    Some(Table {
+        caption: "Outside the model: no spring-mass model is given in these intervals (a coast, a dry tank, \
+                  Bo <= 10); the data files leave its cells empty and the plots leave a gap"
+            .into(),
+        header: header(&[
+            "maneuver",
+            "tank",
+            "from (s)",
+            "to (s)",
+            "from, mission time (s)",
+            "to, mission time (s)",
+            "reason",
+        ]),
+        rows: outside,
+    })
 }
