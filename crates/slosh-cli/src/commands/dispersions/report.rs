@@ -27,6 +27,22 @@ pub fn report(result: &StudyResult, written: &Written, figures: &[StudyFigure]) 
             summary.runs
         ));
     }
+    report.sections.push(study_section(result, written));
+    report.sections.push(outcomes_section(written));
+    report.sections.push(sensitivity_section(result, written));
+    let mut plots = Section::new("Figures");
+    for figure in figures {
+        plots.figures.push((
+            format!("{} (plots/{}.svg)", figure.caption, figure.stem),
+            figure.figure.clone(),
+        ));
+    }
+    report.sections.push(plots);
+    report
+}
+
+fn study_section(result: &StudyResult, written: &Written) -> Section {
+    let summary = &written.summary;
     let mut inputs = Section::new("Study");
     inputs.paragraphs.push(format!(
         "Mission {} from {}: {} cases of seed {}, each an ordinary flight with {} lateral mode(s) per tank at an \
@@ -61,24 +77,10 @@ pub fn report(result: &StudyResult, written: &Written, figures: &[StudyFigure]) 
             .iter()
             .zip(&summary.inputs)
             .map(|(input, s)| {
-                let distribution = match &input.distribution {
-                    Distribution::Normal { sigma, truncate } => format!(
-                        "normal σ {}{}",
-                        sig(*sigma, 4),
-                        truncate.map_or(String::new(), |k| format!(", truncated at ±{k}σ"))
-                    ),
-                    Distribution::Uniform { min, max } => {
-                        format!("uniform {} to {}", sig(*min, 6), sig(*max, 6))
-                    }
-                    Distribution::Values(v) => format!(
-                        "one of {}",
-                        v.iter().map(|x| sig(*x, 4)).collect::<Vec<_>>().join(", ")
-                    ),
-                };
                 vec![
                     input.path.clone(),
                     input.unit().to_string(),
-                    distribution,
+                    distribution_text(&input.distribution),
                     input.group.clone().unwrap_or_else(|| "-".into()),
                     sig(s.nominal, 6),
                     sig(s.sample_mean, 6),
@@ -89,8 +91,28 @@ pub fn report(result: &StudyResult, written: &Written, figures: &[StudyFigure]) 
             })
             .collect(),
     });
-    report.sections.push(inputs);
+    inputs
+}
 
+fn distribution_text(distribution: &Distribution) -> String {
+    match distribution {
+        Distribution::Normal { sigma, truncate } => format!(
+            "normal σ {}{}",
+            sig(*sigma, 4),
+            truncate.map_or(String::new(), |k| format!(", truncated at ±{k}σ"))
+        ),
+        Distribution::Uniform { min, max } => {
+            format!("uniform {} to {}", sig(*min, 6), sig(*max, 6))
+        }
+        Distribution::Values(v) => format!(
+            "one of {}",
+            v.iter().map(|x| sig(*x, 4)).collect::<Vec<_>>().join(", ")
+        ),
+    }
+}
+
+fn outcomes_section(written: &Written) -> Section {
+    let summary = &written.summary;
     let mut outcomes = Section::new("Outcomes");
     outcomes.paragraphs.push(
         "Per burn: the gain and phase margins closest to 0 over the burn's analysed times (loop broken at the \
@@ -129,8 +151,10 @@ pub fn report(result: &StudyResult, written: &Written, figures: &[StudyFigure]) 
             .map(|w| vec![w.outcome.clone(), w.case.to_string(), w.seed.to_string(), sig(w.value, 4)])
             .collect(),
     });
-    report.sections.push(outcomes);
+    outcomes
+}
 
+fn sensitivity_section(result: &StudyResult, written: &Written) -> Section {
     let mut sensitivity = Section::new("Sensitivities");
     sensitivity.paragraphs.push(
         "Pearson's correlation coefficient r of each input with each outcome over the cases (sensitivities.csv has \
@@ -157,15 +181,5 @@ pub fn report(result: &StudyResult, written: &Written, figures: &[StudyFigure]) 
             })
             .collect(),
     });
-    report.sections.push(sensitivity);
-
-    let mut plots = Section::new("Figures");
-    for figure in figures {
-        plots.figures.push((
-            format!("{} (plots/{}.svg)", figure.caption, figure.stem),
-            figure.figure.clone(),
-        ));
-    }
-    report.sections.push(plots);
-    report
+    sensitivity
 }

@@ -144,21 +144,50 @@ pub struct Written {
 }
 
 pub fn write_all(dir: &Path, result: &StudyResult) -> Result<Written, CliError> {
-    let mission = &result.nominal;
-    let inputs = &result.study.dispersions.inputs;
-    let columns = outcome_columns(mission);
+    let columns = outcome_columns(&result.nominal);
     let values: Vec<Vec<Option<f64>>> = columns
         .iter()
         .map(|c| result.runs.iter().map(|r| (c.read)(&r.outcome)).collect())
         .collect();
-    let seed = result.study.dispersions.seed;
+    outdir::write_text(
+        &dir.join("cases.csv"),
+        &cases_csv(result, &columns, &values),
+    )?;
+    outdir::write_text(&dir.join("envelopes.csv"), &envelopes_csv(result))?;
+    let input_values: Vec<Vec<f64>> = (0..result.study.dispersions.inputs.len())
+        .map(|i| result.runs.iter().map(|r| r.inputs_si[i]).collect())
+        .collect();
+    let (sensitivities, text) = sensitivities_csv(result, &columns, &values, &input_values);
+    outdir::write_text(&dir.join("sensitivities.csv"), &text)?;
+    let worst = worst_cases(result, &columns, &values);
+    outdir::write_text(&dir.join("worst.csv"), &worst_csv(result, &worst))?;
+    let summary = summary(
+        result,
+        &columns,
+        &values,
+        &input_values,
+        &sensitivities,
+        worst,
+    );
+    outdir::write_json(&dir.join("summary.json"), &summary, true)?;
+    Ok(Written {
+        summary,
+        sensitivities,
+    })
+}
 
-    // cases.csv
+fn cases_csv(
+    result: &StudyResult,
+    columns: &[OutcomeColumn],
+    values: &[Vec<Option<f64>>],
+) -> String {
+    let inputs = &result.study.dispersions.inputs;
+    let seed = result.study.dispersions.seed;
     let mut text = String::from("case,seed");
     for input in inputs {
         let _ = write!(text, ",{}", input.column());
     }
-    for column in &columns {
+    for column in columns {
         let _ = write!(text, ",{}", column.name);
     }
     text.push_str(",unstable_points,stable\n");
@@ -167,15 +196,17 @@ pub fn write_all(dir: &Path, result: &StudyResult) -> Result<Written, CliError> 
         for v in &run.inputs_si {
             cell(&mut text, Some(*v));
         }
-        for column in &values {
+        for column in values {
             cell(&mut text, column[i]);
         }
         let unstable: usize = run.outcome.burns.iter().map(|b| b.unstable_points).sum();
         let _ = writeln!(text, ",{unstable},{}", run.outcome.stable());
     }
-    outdir::write_text(&dir.join("cases.csv"), &text)?;
+    text
+}
 
-    // envelopes.csv
+fn envelopes_csv(result: &StudyResult) -> String {
+    let mission = &result.nominal;
     let burns: Vec<&str> = mission
         .maneuvers
         .iter()
@@ -215,12 +246,18 @@ pub fn write_all(dir: &Path, result: &StudyResult) -> Result<Written, CliError> 
         }
         text.push('\n');
     }
-    outdir::write_text(&dir.join("envelopes.csv"), &text)?;
+    text
+}
 
-    // sensitivities.csv
-    let input_values: Vec<Vec<f64>> = (0..inputs.len())
-        .map(|i| result.runs.iter().map(|r| r.inputs_si[i]).collect())
-        .collect();
+/// Every (input, outcome) correlation that exists, as (input, outcome, r, cases), and sensitivities.csv.
+#[allow(clippy::type_complexity)]
+fn sensitivities_csv(
+    result: &StudyResult,
+    columns: &[OutcomeColumn],
+    values: &[Vec<Option<f64>>],
+    input_values: &[Vec<f64>],
+) -> (Vec<(usize, usize, f64, usize)>, String) {
+    let inputs = &result.study.dispersions.inputs;
     let mut sensitivities = Vec::new();
     let mut text = String::from("input,outcome,correlation,cases\n");
     for (o, column) in columns.iter().enumerate() {
@@ -232,9 +269,15 @@ pub fn write_all(dir: &Path, result: &StudyResult) -> Result<Written, CliError> 
             }
         }
     }
-    outdir::write_text(&dir.join("sensitivities.csv"), &text)?;
+    (sensitivities, text)
+}
 
-    // worst.csv
+/// For each margin and damping outcome, the case of its smallest ranked value (the first such case on a tie).
+fn worst_cases(
+    result: &StudyResult,
+    columns: &[OutcomeColumn],
+    values: &[Vec<Option<f64>>],
+) -> Vec<Worst> {
     let mut worst = Vec::new();
     for (o, column) in columns.iter().enumerate() {
         let Some(rank) = column.worst_rank else {
@@ -249,34 +292,24 @@ pub fn write_all(dir: &Path, result: &StudyResult) -> Result<Written, CliError> 
             worst.push(Worst {
                 outcome: column.name.clone(),
                 case: result.runs[i].number,
-                seed,
+                seed: result.study.dispersions.seed,
                 value,
             });
         }
     }
+    worst
+}
+
+fn worst_csv(result: &StudyResult, worst: &[Worst]) -> String {
     let mut text = String::from("outcome,case,seed,value,command\n");
-    for w in &worst {
+    for w in worst {
         let _ = writeln!(
             text,
             "{},{},{},{},slosh fly {} --case {}",
             w.outcome, w.case, w.seed, w.value, result.study.source, w.case
         );
     }
-    outdir::write_text(&dir.join("worst.csv"), &text)?;
-
-    let summary = summary(
-        result,
-        &columns,
-        &values,
-        &input_values,
-        &sensitivities,
-        worst,
-    );
-    outdir::write_json(&dir.join("summary.json"), &summary, true)?;
-    Ok(Written {
-        summary,
-        sensitivities,
-    })
+    text
 }
 
 fn summary(
