@@ -81,151 +81,203 @@ impl Autopilot {
 
     /// The `[autopilot]` of mission TOML; `source` names it in messages.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Option<Autopilot>, MissionError> {
-        let at = |span: &Range<usize>, field: &str, problem: String| {
-            let location = line_column(text, span.start);
-            MissionError::At {
-                file: source.to_string(),
-                line: location.line,
-                column: location.column,
-                field: field.to_string(),
-                problem,
-            }
-        };
-        let file: ControlFile = toml::from_str(text).map_err(|error| {
-            let span = error.span().unwrap_or(0..0);
-            // Blame the key assigned on that line (`kp` in `kp = "0.5"`), else the table.
-            let start = span.start.min(text.len());
-            let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
-            let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
-            let key = text[line_start..line_end]
-                .split_once('=')
-                .map(|(key, _)| key.trim())
-                .filter(|key| {
-                    !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-                });
-            let field = key.map_or("autopilot".to_string(), |key| format!("autopilot.{key}"));
-            at(
-                &span,
-                &field,
-                crate::error::with_suggestion(&error.message().trim().replace('\n', " ")),
-            )
-        })?;
-        let Some(table) = file.autopilot else {
+        let file = Located { text, source };
+        let parsed: ControlFile = toml::from_str(text).map_err(|error| file.parse_error(&error))?;
+        let Some(table) = parsed.autopilot else {
             return Ok(None);
         };
         let span = table.span();
-        let table = table.into_inner();
-        let required = |name: &str| at(&span, &format!("autopilot.{name}"), "missing".to_string());
-        let quantity = |value: &Text, field: &str, dimension| {
-            parse_quantity(value.get_ref(), dimension).map_err(|error| {
-                at(
-                    &value.span(),
-                    field,
-                    format!("'{}' {error}", value.get_ref()),
-                )
-            })
-        };
-        // Gains and time constants far outside any autopilot's (10^3 in its unit) make the closed-loop matrix so
-        // badly scaled that its eigenvalues lose their digits (k_p = 1e300 came out "stable"): refused, not analysed.
-        let non_negative = |value: f64, span: &Range<usize>, field: &str, shown: &str| {
-            if !(value.is_finite() && value >= 0.0) {
-                Err(at(span, field, format!("'{shown}' must be zero or more")))
-            } else if value > MAX_SETTING {
-                Err(at(
-                    span,
-                    field,
-                    format!(
-                        "'{shown}' is beyond {MAX_SETTING:e} (in its SI unit), outside any autopilot and where the \
-                         closed-loop eigenvalues lose their precision"
-                    ),
-                ))
-            } else {
-                Ok(value)
-            }
-        };
-        let kp = table.kp.ok_or_else(|| required("kp"))?;
-        let kp = non_negative(
+        file.autopilot(&table.into_inner(), &span).map(Some)
+    }
+}
+
+/// The mission text and its name, to place an error at its line and column.
+struct Located<'a> {
+    text: &'a str,
+    source: &'a str,
+}
+
+impl Located<'_> {
+    fn at(&self, span: &Range<usize>, field: &str, problem: String) -> MissionError {
+        let location = line_column(self.text, span.start);
+        MissionError::At {
+            file: self.source.to_string(),
+            line: location.line,
+            column: location.column,
+            field: field.to_string(),
+            problem,
+        }
+    }
+
+    fn parse_error(&self, error: &toml::de::Error) -> MissionError {
+        let text = self.text;
+        let span = error.span().unwrap_or(0..0);
+        // Blame the key assigned on that line (`kp` in `kp = "0.5"`), else the table.
+        let start = span.start.min(text.len());
+        let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+        let key = text[line_start..line_end]
+            .split_once('=')
+            .map(|(key, _)| key.trim())
+            .filter(|key| {
+                !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            });
+        let field = key.map_or("autopilot".to_string(), |key| format!("autopilot.{key}"));
+        self.at(
+            &span,
+            &field,
+            crate::error::with_suggestion(&error.message().trim().replace('\n', " ")),
+        )
+    }
+
+    /// The fields in the order they are checked (the first bad one is reported).
+    fn autopilot(
+        &self,
+        table: &AutopilotFile,
+        span: &Range<usize>,
+    ) -> Result<Autopilot, MissionError> {
+        let required =
+            |name: &str| self.at(span, &format!("autopilot.{name}"), "missing".to_string());
+        let kp = table.kp.as_ref().ok_or_else(|| required("kp"))?;
+        let kp = self.non_negative(
             *kp.get_ref(),
             &kp.span(),
             "autopilot.kp",
             &shown_number(*kp.get_ref()),
         )?;
-        let kd = table.kd.ok_or_else(|| required("kd"))?;
-        let kd_s = non_negative(
-            quantity(&kd, "autopilot.kd", Dimension::Time)?,
+        let kd = table.kd.as_ref().ok_or_else(|| required("kd"))?;
+        let kd_s = self.non_negative(
+            self.quantity(kd, "autopilot.kd", Dimension::Time)?,
             &kd.span(),
             "autopilot.kd",
             kd.get_ref(),
         )?;
         let ki_per_s = match &table.ki {
             None => 0.0,
-            Some(ki) => {
-                let value = per_time(ki.get_ref()).map_err(|problem| {
-                    at(
-                        &ki.span(),
-                        "autopilot.ki",
-                        format!("'{}' {problem}", ki.get_ref()),
-                    )
-                })?;
-                non_negative(value, &ki.span(), "autopilot.ki", ki.get_ref())?
-            }
+            Some(ki) => self.ki(ki)?,
         };
         let rate_filter_s = match &table.rate_filter {
             None => 0.0,
-            Some(value) => non_negative(
-                quantity(value, "autopilot.rate_filter", Dimension::Time)?,
+            Some(value) => self.non_negative(
+                self.quantity(value, "autopilot.rate_filter", Dimension::Time)?,
                 &value.span(),
                 "autopilot.rate_filter",
                 value.get_ref(),
             )?,
         };
-        let lag = table.actuator_lag.ok_or_else(|| required("actuator_lag"))?;
-        let actuator_lag_s = quantity(&lag, "autopilot.actuator_lag", Dimension::Time)?;
+        let lag = table
+            .actuator_lag
+            .as_ref()
+            .ok_or_else(|| required("actuator_lag"))?;
+        let actuator_lag_s = self.actuator_lag(lag)?;
+        Ok(Autopilot {
+            kp,
+            kd_s,
+            ki_per_s,
+            rate_filter_s,
+            actuator_lag_s,
+            slosh_damping_ratio: self.ratio(
+                &table.slosh_damping_ratio,
+                "autopilot.slosh_damping_ratio",
+                DEFAULT_SLOSH_DAMPING_RATIO,
+            )?,
+            damping_threshold: self.ratio(
+                &table.damping_threshold,
+                "autopilot.damping_threshold",
+                DEFAULT_DAMPING_THRESHOLD,
+            )?,
+        })
+    }
+
+    fn ki(&self, ki: &Text) -> Result<f64, MissionError> {
+        let value = per_time(ki.get_ref()).map_err(|problem| {
+            self.at(
+                &ki.span(),
+                "autopilot.ki",
+                format!("'{}' {problem}", ki.get_ref()),
+            )
+        })?;
+        self.non_negative(value, &ki.span(), "autopilot.ki", ki.get_ref())
+    }
+
+    fn actuator_lag(&self, lag: &Text) -> Result<f64, MissionError> {
+        let actuator_lag_s = self.quantity(lag, "autopilot.actuator_lag", Dimension::Time)?;
         if actuator_lag_s.is_nan() || actuator_lag_s <= 0.0 {
-            return Err(at(
+            return Err(self.at(
                 &lag.span(),
                 "autopilot.actuator_lag",
                 format!("'{}' must be positive (a first-order lag)", lag.get_ref()),
             ));
         }
-        non_negative(
+        self.non_negative(
             actuator_lag_s,
             &lag.span(),
             "autopilot.actuator_lag",
             lag.get_ref(),
-        )?;
-        let ratio = |value: &Option<Spanned<f64>>, field: &str, default: f64| match value {
+        )
+    }
+
+    fn quantity(
+        &self,
+        value: &Text,
+        field: &str,
+        dimension: Dimension,
+    ) -> Result<f64, MissionError> {
+        parse_quantity(value.get_ref(), dimension).map_err(|error| {
+            self.at(
+                &value.span(),
+                field,
+                format!("'{}' {error}", value.get_ref()),
+            )
+        })
+    }
+
+    /// Gains and time constants far outside any autopilot's (10^3 in its unit) make the closed-loop matrix so
+    /// badly scaled that its eigenvalues lose their digits (k_p = 1e300 came out "stable"): refused, not analysed.
+    fn non_negative(
+        &self,
+        value: f64,
+        span: &Range<usize>,
+        field: &str,
+        shown: &str,
+    ) -> Result<f64, MissionError> {
+        if !(value.is_finite() && value >= 0.0) {
+            Err(self.at(span, field, format!("'{shown}' must be zero or more")))
+        } else if value > MAX_SETTING {
+            Err(self.at(
+                span,
+                field,
+                format!(
+                    "'{shown}' is beyond {MAX_SETTING:e} (in its SI unit), outside any autopilot and where the \
+                     closed-loop eigenvalues lose their precision"
+                ),
+            ))
+        } else {
+            Ok(value)
+        }
+    }
+
+    fn ratio(
+        &self,
+        value: &Option<Spanned<f64>>,
+        field: &str,
+        default: f64,
+    ) -> Result<f64, MissionError> {
+        match value {
             None => Ok(default),
             Some(v) => {
                 let x = *v.get_ref();
                 if x.is_finite() && (0.0..1.0).contains(&x) {
                     Ok(x)
                 } else {
-                    Err(at(
+                    Err(self.at(
                         &v.span(),
                         field,
                         format!("{x} must be at least 0 and below 1"),
                     ))
                 }
             }
-        };
-        Ok(Some(Autopilot {
-            kp,
-            kd_s,
-            ki_per_s,
-            rate_filter_s,
-            actuator_lag_s,
-            slosh_damping_ratio: ratio(
-                &table.slosh_damping_ratio,
-                "autopilot.slosh_damping_ratio",
-                DEFAULT_SLOSH_DAMPING_RATIO,
-            )?,
-            damping_threshold: ratio(
-                &table.damping_threshold,
-                "autopilot.damping_threshold",
-                DEFAULT_DAMPING_THRESHOLD,
-            )?,
-        }))
+        }
     }
 }
 
