@@ -250,7 +250,6 @@ fn envelopes_csv(result: &StudyResult) -> String {
 }
 
 /// Every (input, outcome) correlation that exists, as (input, outcome, r, cases), and sensitivities.csv.
-#[allow(clippy::type_complexity)]
 fn sensitivities_csv(
     result: &StudyResult,
     columns: &[OutcomeColumn],
