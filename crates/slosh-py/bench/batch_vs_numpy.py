@@ -10,7 +10,9 @@ Prints per-state times (best of --repeat) and the ratio. Usage: batch_vs_numpy.p
 """
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -56,13 +58,24 @@ def main():
     parser.add_argument("--states", type=int, default=1_000_000)
     parser.add_argument("--modes", type=int, default=3)
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument(
+        "--rust-bench-states",
+        action="store_true",
+        help="the fixed-seed states of crates/slosh/benches/cylinder_batch.rs (to set the Python call beside the Rust one)",
+    )
     args = parser.parse_args()
-    rng = np.random.default_rng(1966)
     n = args.states
-    radius = rng.uniform(0.3, 2.0, n)
-    depth = radius * rng.uniform(0.05, 3.0, n)  # h/a from shallow to deep
-    accel = rng.uniform(0.05, 10.0, n)
-    density = rng.uniform(700.0, 1500.0, n)
+    if args.rust_bench_states:
+        sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "slosh" / "benches"))
+        from numpy_cylinder_batch import states
+
+        radius, depth, accel, density = states(n)
+    else:
+        rng = np.random.default_rng(1966)
+        radius = rng.uniform(0.3, 2.0, n)
+        depth = radius * rng.uniform(0.05, 3.0, n)  # h/a from shallow to deep
+        accel = rng.uniform(0.05, 10.0, n)
+        density = rng.uniform(700.0, 1500.0, n)
     xi = [m.xi for m in slosh.cylinder_model(1.0, 1.0, 1.0, 1.0, args.modes).modes]
 
     t_slosh, ours = best(lambda: slosh.cylinder_batch(radius, depth, accel, density, args.modes), args.repeat)
