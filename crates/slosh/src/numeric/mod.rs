@@ -9,6 +9,7 @@
 //! - [`solver`]: eigenpairs, and from them the mechanical model with the memo's conventions, and error estimates.
 //! - [`contour`]: contour files (`z_m,r_m` CSV).
 //! - [`table`]: models precomputed over fill heights and interpolated with a measured error bound.
+//! - [`meniscus`]: the static low-gravity meniscus (Young–Laplace) in any of these tanks, at a contact angle.
 //!
 //! ```
 //! use slosh::geometry::Fill;
@@ -33,6 +34,7 @@ pub mod contour;
 pub mod element;
 pub mod fem;
 pub mod geometry;
+pub mod meniscus;
 pub mod mesh;
 pub mod quadrature;
 pub mod solver;

@@ -28,8 +28,6 @@
 //! was not readable here; see docs/published-values.md §(e)). Between 10 and 100 slosh gives
 //! the model with a warning and reports the capillary–gravity ω beside the gravity one.
 
-pub mod meniscus;
-
 use crate::regime::{BOND_INVALID, bond_number};
 
 /// Below or at this Bond number slosh gives no gravity-dominated model (see the module documentation).

@@ -44,8 +44,8 @@
 //! reason; so is a contact on a horizontal piece of the wall (a flat bottom or top), where the contact angle does not
 //! fix the surface.
 
+use super::{AxisymmetricTank, Segment};
 use crate::error::{InputError, require_positive};
-use crate::numeric::{AxisymmetricTank, Segment};
 
 /// Relative integration tolerance of [`solve`] (per step, on the state scaled by the tank's largest radius).
 const TOLERANCE: f64 = 1e-11;
@@ -214,7 +214,7 @@ impl Wall {
         Wall {
             segments,
             height: tank.height_m() / l,
-            rule: crate::numeric::quadrature::gauss_legendre(24),
+            rule: super::quadrature::gauss_legendre(24),
         }
     }
 
