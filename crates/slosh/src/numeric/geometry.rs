@@ -462,6 +462,18 @@ impl AxisymmetricTank {
         0.0
     }
 
+    /// Angle above the horizontal of the wall's upward tangent where a free surface at height h meets it (π/2 on
+    /// a vertical wall; 0 above the tank), rad.
+    pub fn wall_angle_rad(&self, h: f64) -> f64 {
+        self.segments
+            .iter()
+            .find(|seg| seg.z_end() > h)
+            .map_or(0.0, |seg| {
+                let (dz, dr) = seg.tangent(seg.u_at_z(h));
+                dz.atan2(dr)
+            })
+    }
+
     /// (∫ π r² dz, ∫ π r² z dz) from z = 0 to h.
     fn moments(&self, h: f64) -> (f64, f64) {
         let mut volume = 0.0;

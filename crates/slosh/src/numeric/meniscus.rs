@@ -44,7 +44,7 @@
 //! reason; so is a contact on a horizontal piece of the wall (a flat bottom or top), where the contact angle does not
 //! fix the surface.
 
-use super::{AxisymmetricTank, Segment};
+use super::AxisymmetricTank;
 use crate::error::{InputError, require_positive};
 
 /// Relative integration tolerance of [`solve`] (per step, on the state scaled by the tank's largest radius).
@@ -174,101 +174,41 @@ pub fn solve(tank: &AxisymmetricTank, input: &MeniscusInput) -> Result<Meniscus,
     })
 }
 
-/// The tank's wall, scaled by its largest radius.
-struct Wall {
-    segments: Vec<Segment>,
+/// The tank's wall in lengths scaled by its largest radius L, read from the tank's own geometry.
+struct Wall<'t> {
+    tank: &'t AxisymmetricTank,
+    length_m: f64,
     height: f64,
-    rule: Vec<(f64, f64)>,
 }
 
-impl Wall {
-    fn of(tank: &AxisymmetricTank) -> Wall {
-        let l = tank.max_radius_m();
-        let segments = tank
-            .segments()
-            .iter()
-            .map(|seg| match *seg {
-                Segment::Line { z0, r0, z1, r1 } => Segment::Line {
-                    z0: z0 / l,
-                    r0: r0 / l,
-                    z1: z1 / l,
-                    r1: r1 / l,
-                },
-                Segment::Arc {
-                    zc,
-                    rc,
-                    ar,
-                    bz,
-                    t0,
-                    t1,
-                } => Segment::Arc {
-                    zc: zc / l,
-                    rc: rc / l,
-                    ar: ar / l,
-                    bz: bz / l,
-                    t0,
-                    t1,
-                },
-            })
-            .collect();
+impl<'t> Wall<'t> {
+    fn of(tank: &'t AxisymmetricTank) -> Wall<'t> {
+        let length_m = tank.max_radius_m();
         Wall {
-            segments,
-            height: tank.height_m() / l,
-            rule: super::quadrature::gauss_legendre(24),
+            tank,
+            length_m,
+            height: tank.height_m() / length_m,
         }
     }
 
-    /// The segment that rises past height z, and its parameter there.
-    fn at(&self, z: f64) -> Option<(&Segment, f64)> {
-        self.segments
-            .iter()
-            .find(|seg| seg.z_end() > z)
-            .map(|seg| (seg, seg.u_at_z(z)))
-    }
-
-    /// Wall radius at height z (0 outside the tank).
+    /// Wall radius at height z (0 above the tank).
     fn radius(&self, z: f64) -> f64 {
-        self.at(z).map_or(0.0, |(seg, u)| seg.point(u).1)
+        self.tank.wall_radius_m(z * self.length_m) / self.length_m
     }
 
     /// Angle above the horizontal of the wall's upward tangent at height z.
     fn angle(&self, z: f64) -> f64 {
-        self.at(z).map_or(0.0, |(seg, u)| {
-            let (dz, dr) = seg.tangent(u);
-            dz.atan2(dr)
-        })
+        self.tank.wall_angle_rad(z * self.length_m)
     }
 
-    /// Volume below height z, in units of L³ (the contour's own quadrature, as [`AxisymmetricTank::volume_m3`]).
+    /// Volume below height z, in units of L³.
     fn volume(&self, z: f64) -> f64 {
-        let pi = std::f64::consts::PI;
-        let z = z.clamp(0.0, self.height);
-        let mut volume = 0.0;
-        for seg in &self.segments {
-            if seg.z_start() >= z {
-                break;
-            }
-            let u1 = if seg.z_end() > z { seg.u_at_z(z) } else { 1.0 };
-            volume += gauss(&self.rule, 0.0, u1, |u| {
-                let (_, r) = seg.point(u);
-                pi * r * r * seg.tangent(u).0
-            });
-        }
-        volume
+        self.tank.volume_m3(z * self.length_m) / self.length_m.powi(3)
     }
 }
 
-/// ∫_a^b f by 24-point Gauss–Legendre (as the contour's own volumes).
-fn gauss(rule: &[(f64, f64)], a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    let half = 0.5 * (b - a);
-    rule.iter()
-        .map(|&(x, w)| w * f(a + half * (x + 1.0)))
-        .sum::<f64>()
-        * half
-}
-
-struct Problem {
-    wall: Wall,
+struct Problem<'t> {
+    wall: Wall<'t>,
     bond: f64,
     volume: f64,
 }
@@ -339,7 +279,7 @@ struct Trace {
 /// State: r, z, ψ, ∫ π r² sin ψ ds.
 type State = [f64; 4];
 
-impl Problem {
+impl Problem<'_> {
     fn derivative(&self, b: f64, z0: f64, y: &State) -> State {
         let (r, z, psi) = (y[0], y[1], y[2]);
         let sin_over_r = if r > 1e-12 { psi.sin() / r } else { b };
