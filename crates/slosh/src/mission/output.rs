@@ -9,9 +9,10 @@ use std::io::{self, Write};
 use serde::Serialize;
 
 use crate::capillary::OutsideModel;
+use crate::model::MechanicalModel;
 use crate::schema;
 
-use super::config::{EndCondition, EquivalentCylinder, ManeuverKind, Mission, Role};
+use super::config::{EndCondition, EquivalentCylinder, ManeuverKind, Mission, Role, TankShape};
 use super::timeline::{ManeuverSummary, Timeline};
 
 /// The fixed columns of `timeline.csv`, before the model's ([`schema::csv_columns`]); the last three are the
@@ -30,21 +31,68 @@ pub const CSV_LEADING_COLUMNS: [&str; 11] = [
     "bond_number",
 ];
 
-/// The header of `timeline.csv` for N modes.
+/// The header of `timeline.csv` for N modes, for a mission of tanks without an inner wall ([`csv_header_for`]).
 pub fn csv_header(n_modes: usize) -> Vec<String> {
+    csv_header_for(n_modes, false)
+}
+
+/// The header of `timeline.csv` for N modes; with `inner_wall` (some tank of the mission has an inner wall,
+/// [`has_inner_wall`]) each mode's `inner_wall_wave_<n>_per_displacement` follows its `wall_wave` column
+/// ([`schema::csv_columns_for`], as in `shape.csv`).
+pub fn csv_header_for(n_modes: usize, inner_wall: bool) -> Vec<String> {
     let mut columns: Vec<String> = CSV_LEADING_COLUMNS.iter().map(|c| c.to_string()).collect();
-    columns.extend(schema::csv_columns(n_modes, false));
+    columns.extend(schema::csv_columns_for(n_modes, false, inner_wall));
     columns.extend(CSV_STATUS_COLUMNS.iter().map(|c| c.to_string()));
     columns
+}
+
+/// Whether `timeline.csv` and `timeline.json` carry the inner wall's wave: some tank of the mission has an inner
+/// wall (a torus, an annular contour). Every row of such a tank that is inside the model has the wave (its fill
+/// table or its capillary–gravity solve carries it at every fill); a row of a tank without an inner wall, or
+/// outside the model, leaves the cell empty (null in `timeline.json`), never 0, which would say the surface does
+/// not move there. A mission without such a tank keeps exactly the columns it had.
+pub fn has_inner_wall(mission: &Mission) -> bool {
+    mission
+        .tanks
+        .iter()
+        .any(|tank| tank_has_inner_wall(&tank.shape))
+}
+
+/// Whether a tank's shape has an inner wall (its true contour is annular; an equivalent cylinder has none).
+fn tank_has_inner_wall(shape: &TankShape) -> bool {
+    match shape {
+        TankShape::Torus { tank, .. } | TankShape::Contour { tank, .. } => tank.is_annular(),
+        _ => shape.true_tank().is_some_and(|tank| tank.is_annular()),
+    }
 }
 
 /// The last columns: `model` or `outside_model`, and the reason for `outside_model` (empty for `model`). An
 /// `outside_model` row leaves every model column (frequencies, masses, heights, ζ, dampers) empty.
 pub const CSV_STATUS_COLUMNS: [&str; 2] = ["status", "reason"];
 
-/// The number of model columns of N modes.
-fn model_columns(n_modes: usize) -> usize {
-    schema::csv_width(n_modes, false)
+/// The number of model columns of N modes (with each mode's inner wall's wave, `inner_wall`).
+fn model_columns(n_modes: usize, inner_wall: bool) -> usize {
+    schema::csv_width(n_modes, false) + if inner_wall { n_modes } else { 0 }
+}
+
+/// Appends the model's values of [`csv_header_for`]'s model columns to `out`: [`schema::csv_values_for`], and
+/// where the mission carries the inner wall's wave but this tank has no inner wall, NaN in its places (an empty
+/// cell: [`format_rows`] writes no NaN).
+fn model_values(model: &MechanicalModel, inner_wall: bool, out: &mut Vec<f64>) {
+    if !inner_wall || model.has_inner_wall() {
+        schema::csv_values_for(model, None, inner_wall, out);
+        return;
+    }
+    let start = out.len() + schema::LEADING_MODEL_COLUMNS.len();
+    schema::csv_values(model, None, out);
+    let wall = schema::MODE_COLUMNS
+        .iter()
+        .position(|c| c.key == schema::WALL_WAVE.key)
+        .expect("a wall-wave column");
+    // From the last mode back, so that each insertion leaves the earlier places where they were.
+    for k in (0..model.modes.len()).rev() {
+        out.insert(start + k * schema::MODE_COLUMNS.len() + wall + 1, f64::NAN);
+    }
 }
 
 /// A name as one CSV field: quoted (RFC 4180) only when it needs to be.
@@ -72,7 +120,12 @@ pub fn write_timeline_csv(
     mut out: impl Write,
 ) -> io::Result<()> {
     // No BufWriter: the blocks are written whole (about 2 MB each), so buffering would only add a copy.
-    out.write_all(csv_header(timeline.n_modes).join(",").as_bytes())?;
+    let inner_wall = has_inner_wall(mission);
+    out.write_all(
+        csv_header_for(timeline.n_modes, inner_wall)
+            .join(",")
+            .as_bytes(),
+    )?;
     out.write_all(b"\n")?;
     let names = CsvNames {
         maneuvers: mission
@@ -85,7 +138,8 @@ pub fn write_timeline_csv(
             .iter()
             .map(|t| format!("{},{}", csv_text(&t.name), t.role.as_str()))
             .collect(),
-        empty_model: ",".repeat(model_columns(timeline.n_modes)),
+        empty_model: ",".repeat(model_columns(timeline.n_modes, inner_wall)),
+        inner_wall,
     };
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
@@ -124,6 +178,8 @@ struct CsvNames {
     tanks: Vec<String>,
     /// The empty model cells of a row outside the model.
     empty_model: String,
+    /// The model columns carry each mode's inner wall's wave ([`has_inner_wall`]).
+    inner_wall: bool,
 }
 
 /// Appends the shortest text that reads back to `value`, as `ryu` writes it: `zmij` (the same digits, about twice as
@@ -144,9 +200,12 @@ pub fn push_shortest(floats: &mut zmij::Buffer, out: &mut Vec<u8>, value: f64) {
 
 fn format_rows(rows: &[super::timeline::TimelineRow], names: &CsvNames, out: &mut Vec<u8>) {
     let mut floats = zmij::Buffer::new();
+    // NaN is the empty cell of a tank without an inner wall in a mission that has one ([`model_values`]).
     let mut number = |out: &mut Vec<u8>, value: f64| {
         out.push(b',');
-        push_shortest(&mut floats, out, value);
+        if !value.is_nan() {
+            push_shortest(&mut floats, out, value);
+        }
     };
     // The five vehicle columns are the same for every tank at one time, and tanks of one role with equal loads (the
     // memo's pairs) have equal numbers: format each distinct run of numbers once.
@@ -180,7 +239,7 @@ fn format_rows(rows: &[super::timeline::TimelineRow], names: &CsvNames, out: &mu
         values.extend_from_slice(&[row.liquid_mass_kg, row.depth_m, row.bond_number]);
         key.clear();
         match row.model() {
-            Some(model) => schema::csv_values(model, None, &mut values),
+            Some(model) => model_values(model, names.inner_wall, &mut values),
             // The reason depends only on its kind and the Bond number, which is in `values`.
             None => key.push(match row.outside() {
                 Some(OutsideModel::NoAcceleration) => 1,

@@ -1,7 +1,9 @@
 //! `timeline.json`'s table as columns: one array per column of `timeline.csv` (the same names, the same order, the
 //! same rows), then the model's few fields that the CSV leaves out (`producer`, the liquid mass the model was made
 //! for, each mode's `xi`, where the damping came from). Row i of every array is row i of `timeline.csv`; a model
-//! column is null where the row is outside the model, and `reason` is null where it is inside.
+//! column is null where the row is outside the model, and `reason` is null where it is inside. A mission with a tank
+//! with an inner wall has each mode's `inner_wall_wave_<n>_per_displacement` (as `timeline.csv` has), null on the
+//! rows of a tank without one ([`super::output::has_inner_wall`]).
 //!
 //! A reader builds a table from `columns` directly (`pandas.DataFrame(obj["columns"])`, or one NumPy array per key).
 //! The layout carries every field of a row-per-object form (each row with its `model` nested) without repeating
@@ -20,7 +22,7 @@ use crate::schema;
 
 use super::config::Mission;
 use super::output::{
-    CONVENTIONS, CSV_LEADING_COLUMNS, CSV_STATUS_COLUMNS, Conventions, InputsRecord,
+    CONVENTIONS, CSV_LEADING_COLUMNS, CSV_STATUS_COLUMNS, Conventions, InputsRecord, has_inner_wall,
 };
 use super::timeline::{Timeline, TimelineRow};
 
@@ -63,6 +65,8 @@ enum Source {
     Model(fn(&MechanicalModel) -> f64),
     /// Mode `k` (0-based).
     Mode(usize, fn(&MechanicalModel, &SloshMode) -> f64),
+    /// Mode `k`'s inner wall's wave: null for a tank without an inner wall.
+    InnerWave(usize),
     Producer,
     Xi(usize),
     DampingWall,
@@ -85,6 +89,7 @@ impl TimelineColumn {
             Source::Row(_)
                 | Source::Model(_)
                 | Source::Mode(..)
+                | Source::InnerWave(_)
                 | Source::Xi(_)
                 | Source::DampingAmplitude
         )
@@ -97,6 +102,9 @@ impl TimelineColumn {
             Source::Row(value) => Some(value(row)),
             Source::Model(value) => row.model().map(value),
             Source::Mode(k, value) => row.model().map(|model| value(model, &model.modes[k])),
+            Source::InnerWave(k) => row
+                .model()
+                .and_then(|model| model.modes[k].inner_wall_wave_per_displacement),
             Source::Xi(k) => row.model().and_then(|model| model.modes[k].xi),
             Source::DampingAmplitude => row
                 .model()
@@ -143,10 +151,11 @@ fn producer_name(producer: Producer) -> &'static str {
     }
 }
 
-/// The columns of `timeline.json` for N modes: [`super::output::csv_header`]'s, then `producer`,
-/// `model_liquid_mass_kg`, `xi_<n>` for each mode, `damping_wall`, `damping_baffles_submerged`, `damping_baffles_total`, `damping_wave_amplitude_over_radius`
-/// and `damping_modes_damped` (the model's `damping` object).
-pub fn timeline_columns(n_modes: usize) -> Vec<TimelineColumn> {
+/// The columns of `timeline.json` for N modes: [`super::output::csv_header_for`]'s (with `inner_wall`, each mode's
+/// inner wall's wave, [`super::output::has_inner_wall`]), then `producer`, `model_liquid_mass_kg`, `xi_<n>` for
+/// each mode, `damping_wall`, `damping_baffles_submerged`, `damping_baffles_total`,
+/// `damping_wave_amplitude_over_radius` and `damping_modes_damped` (the model's `damping` object).
+pub fn timeline_columns(n_modes: usize, inner_wall: bool) -> Vec<TimelineColumn> {
     let column = |name: &str, source| TimelineColumn {
         name: name.to_string(),
         source,
@@ -186,6 +195,12 @@ pub fn timeline_columns(n_modes: usize) -> Vec<TimelineColumn> {
                 &mode_column.csv_name(k + 1),
                 Source::Mode(k, mode_column.value),
             ));
+            if inner_wall && mode_column.key == schema::WALL_WAVE.key {
+                columns.push(column(
+                    &schema::inner_wall_wave_csv_name(k + 1),
+                    Source::InnerWave(k),
+                ));
+            }
         }
     }
     for model_column in &schema::TRAILING_MODEL_COLUMNS {
@@ -252,7 +267,7 @@ pub struct Columns<'a> {
 
 impl Serialize for Columns<'_> {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let columns = timeline_columns(self.timeline.n_modes);
+        let columns = timeline_columns(self.timeline.n_modes, has_inner_wall(self.mission));
         let mut map = serializer.serialize_map(Some(columns.len()))?;
         for column in &columns {
             map.serialize_entry(
@@ -285,5 +300,7 @@ impl Serialize for Values<'_> {
     }
 }
 
+#[cfg(test)]
+mod inner_wall_tests;
 #[cfg(test)]
 mod tests;

@@ -8,6 +8,7 @@
 
 use std::io::{self, Write};
 
+use slosh::mission::output::has_inner_wall;
 use slosh::mission::timeline_columns::{Cell, TimelineColumn, TimelineJson, timeline_columns};
 use slosh::mission::{Mission, Timeline, TimelineRow};
 
@@ -58,7 +59,7 @@ pub fn write_timeline_json(
     buffer.extend_from_slice(b",\"conventions\":");
     serde_json::to_writer(&mut buffer, &record.conventions)?;
     write!(buffer, ",\"n_rows\":{},\"columns\":{{", record.n_rows)?;
-    let columns = timeline_columns(timeline.n_modes);
+    let columns = timeline_columns(timeline.n_modes, has_inner_wall(mission));
     let rows = &timeline.rows;
     // Number columns are gathered GROUP at a time in one pass over the rows (each pass reads every row's model from
     // memory once: a pass per column cost more than the formatting), then written a column at a time.

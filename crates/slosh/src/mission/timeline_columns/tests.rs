@@ -4,9 +4,9 @@ use serde_json::{Map, Value};
 
 use super::*;
 use crate::mission::config::Role;
-use crate::mission::output::csv_header;
+use crate::mission::output::{csv_header, csv_header_for};
 use crate::mission::{FlyOptions, fly, preset, presets};
-use crate::schema::{MODE_COLUMNS, ModelRecord};
+use crate::schema::{MODE_COLUMNS, ModelRecord, inner_wall_wave_csv_name};
 
 /// The row-per-object form `timeline.json` had before its columns: every row with its whole model nested (the
 /// fields that row's writer wrote, in its order).
@@ -54,22 +54,40 @@ impl<'a> RowRecord<'a> {
     }
 }
 
+/// With or without the inner wall's wave; with it, each mode's inner wave follows its outer one and nothing else
+/// moves.
 #[test]
 fn the_first_columns_are_the_csv_header_in_its_order() {
     for n_modes in 1..=5 {
-        let names: Vec<String> = timeline_columns(n_modes)
-            .into_iter()
-            .map(|c| c.name)
+        for inner_wall in [false, true] {
+            let names: Vec<String> = timeline_columns(n_modes, inner_wall)
+                .into_iter()
+                .map(|c| c.name)
+                .collect();
+            let header = csv_header_for(n_modes, inner_wall);
+            assert_eq!(names[..header.len()], header[..]);
+            assert_eq!(names.len(), header.len() + 2 + n_modes + 5);
+            let unique: BTreeSet<&String> = names.iter().collect();
+            assert_eq!(
+                unique.len(),
+                names.len(),
+                "{n_modes} modes: a column name twice"
+            );
+        }
+        let (plain, inner) = (csv_header(n_modes), csv_header_for(n_modes, true));
+        assert_eq!(csv_header_for(n_modes, false), plain);
+        let without: Vec<&String> = inner
+            .iter()
+            .filter(|name| !name.starts_with("inner_wall_wave_"))
             .collect();
-        let header = csv_header(n_modes);
-        assert_eq!(names[..header.len()], header[..]);
-        assert_eq!(names.len(), header.len() + 2 + n_modes + 5);
-        let unique: BTreeSet<&String> = names.iter().collect();
-        assert_eq!(
-            unique.len(),
-            names.len(),
-            "{n_modes} modes: a column name twice"
-        );
+        assert_eq!(without, plain.iter().collect::<Vec<_>>());
+        for n in 1..=n_modes {
+            let at = inner
+                .iter()
+                .position(|c| *c == inner_wall_wave_csv_name(n))
+                .unwrap();
+            assert_eq!(inner[at - 1], format!("wall_wave_{n}_per_displacement"));
+        }
     }
 }
 
@@ -121,9 +139,16 @@ fn convert_row(columns: &Map<String, Value>, used: &mut BTreeSet<String>, i: usi
                             match key.as_str() {
                                 "n" => assert_eq!(value.as_u64(), Some(k as u64 + 1)),
                                 "xi" => expect(columns, used, &format!("xi_{}", k + 1), i, value),
-                                // The timelines carry the outer wall's wave only (model-schema.md); the
-                                // missions here have no tank with an inner wall, so the key is null.
-                                "inner_wall_wave_per_displacement" => assert!(value.is_null()),
+                                // A column where some tank of the mission has an inner wall (null on the
+                                // rows of a tank without one); none otherwise, and the key is then null.
+                                "inner_wall_wave_per_displacement" => {
+                                    let name = inner_wall_wave_csv_name(k + 1);
+                                    if columns.contains_key(&name) {
+                                        expect(columns, used, &name, i, value);
+                                    } else {
+                                        assert!(value.is_null(), "row {i}: {name} has no column");
+                                    }
+                                }
                                 _ => {
                                     let column = MODE_COLUMNS
                                         .iter()
@@ -159,17 +184,28 @@ fn convert_row(columns: &Map<String, Value>, used: &mut BTreeSet<String>, i: usi
     }
 }
 
-/// Converts every row of the row form to the columns and back: every field of every row of every preset is the cell
-/// of one column, and every column holds some field (so nothing was lost and nothing invented).
+/// Converts every row of the row form to the columns and back: every field of every row of every preset, and of a
+/// mission with a torus beside a cylinder ([`super::inner_wall_tests::RING_AND_CAN`]), is the cell of one column, and every
+/// column holds some field (so nothing was lost and nothing invented).
 #[test]
 fn every_field_of_the_row_form_is_a_cell_of_a_column() {
-    for entry in presets() {
-        let mission = preset(entry.name).unwrap();
-        let step_s = if entry.name == "voyager-1973" {
-            1.0
-        } else {
-            5.0
-        };
+    let mut missions: Vec<(String, Mission, f64)> = presets()
+        .iter()
+        .map(|entry| {
+            let step_s = if entry.name == "voyager-1973" {
+                1.0
+            } else {
+                5.0
+            };
+            (entry.name.to_string(), preset(entry.name).unwrap(), step_s)
+        })
+        .collect();
+    missions.push((
+        "ring-and-can".into(),
+        super::inner_wall_tests::ring_and_can(),
+        5.0,
+    ));
+    for (name, mission, step_s) in missions {
         let timeline = fly(&mission, &FlyOptions { n_modes: 3, step_s }).unwrap();
         let new = serde_json::to_value(TimelineJson::new(&mission, &timeline)).unwrap();
         assert_eq!(new["schema"], TIMELINE_JSON_SCHEMA);
@@ -191,8 +227,7 @@ fn every_field_of_the_row_form_is_a_cell_of_a_column() {
             let all: BTreeSet<String> = columns.keys().cloned().collect();
             assert_eq!(
                 used, all,
-                "{}: columns no field of the row form maps to",
-                entry.name
+                "{name}: columns no field of the row form maps to"
             );
         }
     }
