@@ -15,6 +15,7 @@ mod docs;
 mod edges;
 mod export;
 mod fly;
+mod fly_inner_wave;
 mod low_gravity;
 mod low_gravity_annular;
 mod low_gravity_burn;

@@ -164,3 +164,64 @@ pub fn check(
         ),
     ))
 }
+
+#[cfg(test)]
+pub(super) mod tests {
+    use super::*;
+    use slosh::mission::{FlyOptions, fly};
+
+    /// A torus (an inner wall) beside a cylinder (none), one burn.
+    pub const RING_AND_CAN: &str = r#"
+[mission]
+name = "ring-and-can"
+[[vehicle.mass_item]]
+name = "bus"
+mass = "500kg"
+[[tank]]
+name = "ring"
+role = "fuel"
+fluid = "water"
+shape = { kind = "torus", major_diameter = "1.2m", section_diameter = "0.4m" }
+load_volume = "0.2m3"
+[[tank]]
+name = "can"
+role = "oxidizer"
+fluid = "water"
+shape = { kind = "equivalent_cylinder", diameter = "0.8m", volume = "0.3m3" }
+load_volume = "0.2m3"
+[[engine]]
+name = "main"
+thrust = "400N"
+isp = "300s"
+mixture_ratio = 1.0
+[[maneuver]]
+name = "burn"
+engine = "main"
+end = { burn_time = "60s" }
+"#;
+
+    /// A torus beside a cylinder (timeline.csv and timeline.json carry the torus's inner wall's wave): the count of
+    /// a flight with fewer output times than [`SAMPLE_TIMES`] is the bytes written, to the byte, so the inner wave's
+    /// cells are counted as written (the empty cells of the cylinder's rows too).
+    #[test]
+    fn the_inner_wall_columns_are_counted_as_written() {
+        let mission = Mission::from_toml_str(RING_AND_CAN, "ring.toml").unwrap();
+        let timeline = fly(&mission, &FlyOptions::default()).unwrap();
+        let mut csv = Vec::new();
+        write_timeline_csv(&mission, &timeline, &mut csv).unwrap();
+        let mut json = Vec::new();
+        super::super::timeline_json::write_timeline_json(&mission, &timeline, &mut json).unwrap();
+        let header = String::from_utf8_lossy(&csv)
+            .lines()
+            .next()
+            .unwrap()
+            .to_string();
+        assert!(
+            header.contains("inner_wall_wave_3_per_displacement"),
+            "{header}"
+        );
+        let counted = count(&mission, &timeline, true).unwrap();
+        assert_eq!(counted.csv, csv.len() as f64);
+        assert_eq!(counted.json, Some(json.len() as f64));
+    }
+}

@@ -165,13 +165,22 @@ mod tests {
     use slosh::mission::{FlyOptions, fly, preset, presets};
 
     /// Byte for byte the whole record's serialization, for every preset (coasts, true shapes, rows outside the
-    /// model) and at a step whose columns span more than one write.
+    /// model), a torus beside a cylinder (the inner wall's wave, null on the cylinder's rows) and at a step whose
+    /// columns span more than one write.
     #[test]
     fn columns_write_the_bytes_of_the_whole_record() {
-        for entry in presets() {
-            let mission = preset(entry.name).unwrap();
+        let ring = super::super::output_size::tests::RING_AND_CAN;
+        let mut missions: Vec<(&str, Mission)> = presets()
+            .iter()
+            .map(|entry| (entry.name, preset(entry.name).unwrap()))
+            .collect();
+        missions.push((
+            "ring-and-can",
+            Mission::from_toml_str(ring, "ring.toml").unwrap(),
+        ));
+        for (name, mission) in missions {
             // 1 s: each of voyager-1973's columns at 3,148 rows is a few kB; the whole file spans several writes.
-            let steps: &[f64] = if entry.name == "voyager-1973" {
+            let steps: &[f64] = if name == "voyager-1973" || name == "ring-and-can" {
                 &[5.0, 1.0]
             } else {
                 &[5.0]
@@ -186,8 +195,7 @@ mod tests {
                 write_timeline_json(&mission, &timeline, &mut streamed).unwrap();
                 assert!(
                     whole == streamed,
-                    "{} at {step_s} s: {} rows",
-                    entry.name,
+                    "{name} at {step_s} s: {} rows",
                     timeline.rows.len()
                 );
             }
