@@ -56,3 +56,63 @@ def test_torus_has_an_inner_wave_and_a_sphere_none():
     sphere = slosh.shape_model(slosh.TankShape.sphere(1.0), 1.0, 1000.0, fill_height_m=0.8, n_modes=2)
     assert all(m.inner_wall_wave_per_displacement is None for m in sphere.modes)
     assert all(m["inner_wall_wave_per_displacement"] is None for m in sphere.to_dict()["modes"])
+
+
+RING_AND_CAN = """
+[mission]
+name = "ring-and-can"
+[[vehicle.mass_item]]
+name = "bus"
+mass = "500kg"
+[[tank]]
+name = "ring"
+role = "fuel"
+fluid = "water"
+shape = { kind = "torus", major_diameter = "1.2m", section_diameter = "0.4m" }
+load_volume = "0.2m3"
+[[tank]]
+name = "can"
+role = "oxidizer"
+fluid = "water"
+shape = { kind = "equivalent_cylinder", diameter = "0.8m", volume = "0.3m3" }
+load_volume = "0.2m3"
+[[engine]]
+name = "main"
+thrust = "400N"
+isp = "300s"
+mixture_ratio = 1.0
+[[maneuver]]
+name = "burn"
+engine = "main"
+end = { burn_time = "60s" }
+[[maneuver]]
+name = "cruise"
+kind = "coast"
+duration = "1h"
+"""
+
+
+def test_a_flights_timeline_has_the_inner_wave_of_the_torus_rows(cli, tmp_path):
+    """A torus beside a cylinder: the timeline's columns are the CLI's timeline.csv header, each mode's inner wave
+    after its outer one; a number on every model row of the torus (the row's model's, to the bit), NaN on the
+    cylinder's rows and outside the model, None in timeline_json() at the same rows."""
+    flight = slosh.fly(RING_AND_CAN)
+    columns = slosh.timeline(flight)
+    names = list(columns)
+    (tmp_path / "ring.toml").write_text(RING_AND_CAN)
+    code, _, err = cli("fly", str(tmp_path / "ring.toml"), "--out", str(tmp_path / "out"))
+    assert code == 0, err
+    assert names == (tmp_path / "out" / "timeline.csv").read_text().splitlines()[0].split(",")
+    ring = (columns["tank"] == "ring") & (columns["status"] == "model")
+    assert ring.sum() > 50
+    json_columns = flight.timeline_json()["columns"]
+    for n in (1, 2, 3):
+        name = f"inner_wall_wave_{n}_per_displacement"
+        assert names[names.index(f"wall_wave_{n}_per_displacement") + 1] == name
+        inner = columns[name]
+        assert np.isfinite(inner[ring]).all() and np.isnan(inner[~ring]).all()
+        assert [x is None for x in json_columns[name]] == list(~ring)
+        for i in np.flatnonzero(ring)[::20]:
+            model = flight.model("burn", "ring", float(columns["t_s"][i]))
+            assert model.modes[n - 1].inner_wall_wave_per_displacement == inner[i]
+            assert json_columns[name][i] == inner[i]
