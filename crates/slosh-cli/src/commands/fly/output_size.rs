@@ -6,7 +6,10 @@
 //! Each file is counted by its own writer: the bytes of its header (the file of no rows), and the bytes a row takes
 //! on average over [`SAMPLE_TIMES`] output times spread evenly over the flight (every time when there are fewer),
 //! written to a counter. A row's text depends on its own numbers alone, so the sample's mean is the flight's to
-//! within the spread of the numbers' lengths; [`MARGIN`] covers that spread.
+//! within the spread of the numbers' lengths; [`MARGIN`] covers that spread. The columns a mission adds for a
+//! tank with an inner wall (each mode's inner wall's wave, empty on other tanks' rows) are counted as every other
+//! cell is, by writing them; in memory they add nothing per row (every mode of a row's model holds its inner wave,
+//! or none, already: [`slosh::mission::memory`]).
 
 use std::io::{self, Write};
 
