@@ -1,8 +1,8 @@
 //! `slosh fly`'s inner wall's wave through the real binary: a mission with a torus beside a cylinder has each mode's
 //! `inner_wall_wave_<n>_per_displacement` after its outer wave in timeline.csv (a finite number on every model row
 //! of the torus, equal to a direct solve at the row's state to the fill table's accuracy; empty on the cylinder's
-//! rows and outside the model) and in timeline.json (null where the CSV cell is empty); a mission of cylinders has
-//! neither.
+//! rows and outside the model) and in timeline.json (null where the CSV cell is empty), from the capillary–gravity
+//! model of a low-gravity coast too; a mission of cylinders has neither.
 
 use serde_json::Value;
 
@@ -209,4 +209,43 @@ fn a_mission_of_cylinders_flies_without_the_inner_wave() {
             .keys()
             .all(|k| !k.contains("inner_wall"))
     );
+}
+
+/// A coast at a residual acceleration of Bond number between 1 and 10 on the torus's section: its rows have the
+/// capillary–gravity model about the annular meniscus, and that model's inner wave is in both files (a finite
+/// number, the same in each), as the fill table's is in the burn.
+#[test]
+fn a_capillary_gravity_row_of_the_torus_has_its_inner_wave() {
+    let dir = scratch("fly-inner-wave-capillary");
+    let text = MISSION.replace(
+        "duration = \"1h\"",
+        "duration = \"1h\"\nresidual_accel = \"5e-3m/s2\"",
+    );
+    std::fs::write(dir.join("ring.toml"), text).unwrap();
+    fly(&dir, &["fly", "ring.toml", "--out", "out"]);
+    let (header, rows) = table(&std::fs::read_to_string(dir.join("out/timeline.csv")).unwrap());
+    let json: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/timeline.json")).unwrap())
+            .unwrap();
+    let columns = &json["columns"];
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let mut checked = 0;
+    for (i, cells) in rows.iter().enumerate() {
+        if cells[col("maneuver")] != "cruise" || cells[col("tank")] != "ring" {
+            continue;
+        }
+        let bond: f64 = cells[col("bond_number")].parse().unwrap();
+        assert!(bond > 1.0 && bond <= 10.0, "Bo {bond}");
+        assert_eq!(cells[col("status")], "model", "{}", cells[col("reason")]);
+        assert_eq!(columns["producer"][i], "numeric_capillary_gravity");
+        for n in 1..=N_MODES {
+            let name = format!("inner_wall_wave_{n}_per_displacement");
+            let csv: f64 = cells[col(&name)].parse().unwrap();
+            let json = columns[&name][i].as_f64().unwrap();
+            assert!(csv.is_finite() && csv != 0.0, "row {i}, {name}: {csv}");
+            assert!((json - csv).abs() <= 2.0 * f64::EPSILON * csv.abs());
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 2, "the coast's start and end");
 }
