@@ -340,7 +340,8 @@ impl Mesh {
     /// inner wall up to the inner contact line, and both contact lines get the full corner layers (along the top and
     /// bottom toward each end, along the left and right sides toward the surface). In a torus the walls are cut
     /// closer to the contact lines where the usual cut folds the map (a shallow crescent of liquid: [`crescent`]),
-    /// and a mesh that folds at every cut is refused.
+    /// without the corner layers (the liquid ends in a cusp there, where they only add rounding), and a mesh that
+    /// folds at every cut is refused.
     pub fn with_annular_meniscus(
         tank: &AxisymmetricTank,
         meniscus: &AnnularMeniscus,

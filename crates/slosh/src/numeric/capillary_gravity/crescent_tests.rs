@@ -248,3 +248,59 @@ fn shallow_torus_crescent_tends_to_the_gravity_model_as_bo_grows() {
         );
     }
 }
+
+/// The model moves with its input at rounding level by no more than the rounding of the cusp: perturbing the
+/// liquid's volume by 1e-13 to 5e-13 of itself (the contact lines move by about 1e-15 m a step) on a shallow crescent
+/// at 0° and Bo = 3.37 (3 mm and 15 mm) moves ω of every mode by less than [`JITTER`] of itself, m by less than
+/// [`JITTER`] of the liquid's mass, the moment m d by less than [`JITTER`] of the liquid's mass times the fill
+/// height, and each by less than a tenth of its estimate. What moves is the rounding of the cusp at the contact
+/// lines (`crescent`'s module docs, "Rounding at the cusp"): seen 2.3e-6 (ω, m) and 1.2e-5 (m d) at 3 mm, 4.4e-8 and
+/// 1.1e-7 at 15 mm; with the usual corner layers there ω₁ moved by up to 2.7e-4 of itself at 3 mm and 1e-5 at 15 mm.
+#[test]
+fn shallow_torus_crescent_models_are_smooth_at_rounding_level() {
+    let ring = ring();
+    let solver = CapillaryGravitySolver::new(3, ContactLine::Free).unwrap();
+    for h in [0.003, 0.015] {
+        let base = state(&ring, h, 0.0, 3.37);
+        let at = |k: u32| {
+            let mut s = base;
+            s.liquid_volume_m3 *= 1.0 + 1e-13 * f64::from(k);
+            solver.model(&ring, &s).unwrap()
+        };
+        let first = at(0);
+        // The largest change of ω, m (relative) and d (over h), and of each over its estimate.
+        let (mut worst, mut of_estimate) = ([0.0f64; 3], [0.0f64; 3]);
+        for k in 1..=5 {
+            let next = at(k);
+            for (n, (a, b)) in first.model.modes.iter().zip(&next.model.modes).enumerate() {
+                let e = first.error.modes[n];
+                // m as a share of the liquid's mass and d by its moment m d over the liquid's m h: a nearly
+                // force-free mode's m and d move as a share of the whole liquid's force ([`ANNULAR_FORCE_FLOOR`]).
+                let liquid = first.model.liquid_mass_kg;
+                let rows = [
+                    (a.omega_rad_s, b.omega_rad_s, e.omega_rad_s, a.omega_rad_s),
+                    (a.mass_kg, b.mass_kg, e.mass_kg, liquid),
+                    (
+                        a.height_from_surface_m,
+                        b.height_from_surface_m,
+                        e.height_from_surface_m,
+                        liquid * h / a.mass_kg,
+                    ),
+                ];
+                for (q, (u, v, bound, scale)) in rows.into_iter().enumerate() {
+                    worst[q] = worst[q].max((u - v).abs() / scale);
+                    of_estimate[q] = of_estimate[q].max((u - v).abs() / bound);
+                }
+            }
+        }
+        eprintln!("h {h}: largest change of ω, m, d {worst:?}, over the estimate {of_estimate:?}");
+        for q in 0..3 {
+            assert!(worst[q] < JITTER, "h {h}: {worst:?}");
+            assert!(of_estimate[q] < 0.1, "h {h}: {of_estimate:?}");
+        }
+    }
+}
+
+/// The largest relative change of a crescent's model under a perturbation of its input at rounding level
+/// ([`shallow_torus_crescent_models_are_smooth_at_rounding_level`]).
+const JITTER: f64 = 3e-5;

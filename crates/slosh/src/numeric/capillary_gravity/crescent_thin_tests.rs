@@ -1,7 +1,7 @@
-//! The thinnest crescents of a torus at 0° (a wetting liquid in the bottom of a ring), which fold the map at every
-//! fixed cut of the walls and are meshed with the cut set from the cusp columns ([`crate::numeric::mesh`],
-//! `crescent`): positive Jacobians and the liquid's volume, the fixed cuts' meshes kept where they mesh, refinement
-//! at the thinnest fills, continuity in fill across the change of cut, and the gravity solver as Bo grows.
+//! The thinnest crescents of a torus at 0° (a wetting liquid in the bottom of a ring), meshed at a fixed cut of the
+//! walls without corner layers ([`crate::numeric::mesh`], `crescent`): positive Jacobians and the liquid's volume,
+//! the first fixed cut that meshes taken, refinement at the thinnest fills, continuity in fill, and the gravity
+//! solver as Bo grows.
 
 use super::annular_tests::{base_and_refined, gap_to_gravity, meshed_volume, rel, torus};
 use super::*;
@@ -20,12 +20,13 @@ fn state(ring: &AxisymmetricTank, h: f64, theta: f64, bond: f64) -> MeniscusInpu
     input(ring.volume_m3(h), bond, theta, ring.bond_length_m())
 }
 
-/// The fixed cuts, tried in this order before the cusp cut (`crescent`'s `SPLIT_FRACTIONS`).
+/// The fixed cuts, tried in this order (`crescent`'s `SPLIT_FRACTIONS`).
 const FIXED_CUTS: [f64; 5] = [0.85, 0.9, 0.95, 0.98, 0.99];
 
-/// The states at 0° where every fixed cut folds (the thinnest fills at Bo = 3.37 whose meniscus the solver finds,
-/// 3 mm, to 7.5 mm; at Bo = 10, 1 mm to 6 mm), as (h, Bo).
-const FOLDING: [(f64, f64); 10] = [
+/// The thinnest states at 0° (the thinnest fills at Bo = 3.37 whose meniscus the solver finds, 3 mm, to 7.5 mm;
+/// at Bo = 10, 1 mm to 6 mm), as (h, Bo): with the usual corner layers every fixed cut folded them (`crescent`'s
+/// module docs), without them the 0.98 cut meshes them.
+const THINNEST: [(f64, f64); 10] = [
     (0.003, 3.37),
     (0.004, 3.37),
     (0.006, 3.37),
@@ -38,21 +39,17 @@ const FOLDING: [(f64, f64); 10] = [
     (0.006, 10.0),
 ];
 
-/// Where every fixed cut folds, the cusp cut meshes with positive Jacobians holding the liquid's volume to 1e-10
-/// (3e-10 below 2.5 mm, the meniscus's own accuracy; the meshed volume the same to 1e-11 at a finer quadrature);
-/// where a fixed cut meshes (just above those fills at 0°, and 1° and 5° down to their thinnest meniscus), the mesh
-/// is that cut's, exactly.
+/// The thinnest crescents mesh with positive Jacobians holding the liquid's volume to 1e-10 (3e-10 below 2.5 mm,
+/// the meniscus's own accuracy; the meshed volume the same to 1e-11 at a finer quadrature); the mesh of every thin
+/// crescent (those, and just above them at 0°, and 1° and 5° down to their thinnest meniscus) is the first fixed
+/// cut's that meshes, exactly.
 #[test]
-fn thin_crescents_mesh_at_the_cusp_cut_and_others_keep_their_cut() {
+fn thin_crescents_mesh_at_the_first_fixed_cut_that_meshes() {
     let ring = ring();
     let spec = Resolution::for_modes(3).mesh;
-    for (h, bond) in FOLDING {
+    for (h, bond) in THINNEST {
         let s = state(&ring, h, 0.0, bond);
         let m = solve_annular(&ring, &s).unwrap();
-        for cut in FIXED_CUTS {
-            let fixed = Mesh::with_annular_meniscus_cut(&ring, &m, h, spec, cut).unwrap();
-            assert!(fixed.folds(), "h {h}, Bo {bond}: cut {cut} meshes");
-        }
         let mesh = Mesh::with_annular_meniscus(&ring, &m, h, spec).unwrap();
         assert!(!mesh.folds(), "h {h}, Bo {bond}");
         let (got, finer) = (meshed_volume(&mesh, 8), meshed_volume(&mesh, 14));
@@ -69,6 +66,7 @@ fn thin_crescents_mesh_at_the_cusp_cut_and_others_keep_their_cut() {
             "h {h}, Bo {bond}: {got} against {finer}"
         );
     }
+    let thinnest = THINNEST.iter().map(|&(h, bond)| (h, 0.0, bond));
     let kept = [
         (0.008, 0.0, 3.37),
         (0.0065, 0.0, 10.0),
@@ -77,7 +75,7 @@ fn thin_crescents_mesh_at_the_cusp_cut_and_others_keep_their_cut() {
         (0.001, 5.0, 3.37),
         (0.001, 5.0, 10.0),
     ];
-    for (h, theta, bond) in kept {
+    for (h, theta, bond) in thinnest.chain(kept) {
         let m = solve_annular(&ring, &state(&ring, h, theta, bond)).unwrap();
         let mesh = Mesh::with_annular_meniscus(&ring, &m, h, spec).unwrap();
         let fixed = FIXED_CUTS
@@ -141,13 +139,13 @@ fn model(ring: &AxisymmetricTank, s: &MeniscusInput) -> CapillaryGravityModel {
         .unwrap()
 }
 
-/// Refinement at the thinnest crescents (the cusp cut, and the 0.99 cut just above it: 8.5 mm at Bo = 3.37, 8 mm at
-/// Bo = 10; twice the elements, two degrees more, [`base_and_refined`], whose finer mesh takes its own cut): every
-/// mode's ω, m and d and the fixed mass move by less than the estimate ([`CRESCENT_CUSP_FACTOR`]; seen: at most 0.69
-/// of it, m₂ at 8 mm and Bo = 10; ω₁ by up to 3.8e-3 of itself at 1.5 mm and Bo = 10), and the masses add up to the
-/// liquid's. The thinnest fill at Bo = 3.37 whose meniscus the solver finds, 3 mm
-/// (0.6 % of the section's height), and at Bo = 10, 1.5 mm: below it (1.2 mm) the refined solve finds the fixed
-/// mass, 0.7 % of the liquid's, not positive.
+/// Refinement at the thinnest crescents (3 mm to 8.5 mm at Bo = 3.37, 1.5 mm to 8 mm at Bo = 10; twice the
+/// elements, two degrees more, [`base_and_refined`], whose finer mesh takes its own cut): every mode's ω, m and d
+/// and the fixed mass move by less than the estimate ([`CRESCENT_CUSP_FACTOR`]; seen: at most 0.37 of it, d₁ at 6 mm
+/// and Bo = 10; ω₁ by up to 7.9e-5 of itself, at 1.5 mm and
+/// Bo = 10), and the masses add up to the liquid's. The thinnest fills: at
+/// Bo = 3.37 the thinnest whose meniscus the solver finds, 3 mm (0.6 % of the section's height), and at Bo = 10,
+/// 1.5 mm.
 #[test]
 fn thinnest_crescents_refine_within_the_estimate() {
     let ring = ring();
@@ -193,6 +191,7 @@ fn thinnest_crescents_refine_within_the_estimate() {
         let change = m.fixed_mass_kg - refined.model.fixed_mass_kg;
         assert!(change.abs() <= e.fixed_mass_kg, "{what}: m₀ {change:e}");
         let d_omega = (m.modes[0].omega_rad_s / refined.model.modes[0].omega_rad_s - 1.0).abs();
+        eprintln!("{what}: ω₁ moves by {d_omega:e} of itself");
         assert!(d_omega < 5e-3, "{what}: ω₁ {d_omega:e}");
         let slosh: f64 = m.modes.iter().map(|s| s.mass_kg).sum();
         assert!(
@@ -220,12 +219,11 @@ fn cubic_fit(x: &[f64], y: &[f64]) -> Vec<f64> {
     (a * c).iter().copied().collect()
 }
 
-/// Continuity in fill across the change from the 0.99 cut to the cusp cut (between 7.5 and 7.75 mm at Bo = 3.37,
-/// 6 and 6.5 mm at Bo = 10): on a ladder of fills 0.25 mm apart either side, ω₁, m₁ and d₁ lie on a smooth cubic
-/// in the fill to within each state's estimate (seen: at most 0.3 of it) — a step between the layouts larger than
-/// their errors would not.
+/// Continuity in fill at the thinnest crescents (7 mm to 9 mm at Bo = 3.37, 5.5 mm to 7.5 mm at Bo = 10, where the
+/// cut changed when the mesh had corner layers): on a ladder of fills 0.25 mm apart, ω₁, m₁ and d₁ lie on a smooth
+/// cubic in the fill to within each state's estimate — a step between layouts larger than their errors would not.
 #[test]
-fn thin_crescent_models_are_continuous_across_the_cusp_cut() {
+fn thin_crescent_models_are_continuous_in_fill() {
     let ring = ring();
     for (bond, first) in [(3.37, 0.007), (10.0, 0.0055)] {
         let fills: Vec<f64> = (0..9).map(|k| first + 0.00025 * k as f64).collect();
@@ -233,17 +231,6 @@ fn thin_crescent_models_are_continuous_across_the_cusp_cut() {
             .iter()
             .map(|&h| model(&ring, &state(&ring, h, 0.0, bond)))
             .collect();
-        let spec = Resolution::for_modes(3).mesh;
-        let cusp: Vec<bool> = fills
-            .iter()
-            .map(|&h| {
-                let m = solve_annular(&ring, &state(&ring, h, 0.0, bond)).unwrap();
-                Mesh::with_annular_meniscus_cut(&ring, &m, h, spec, 0.99)
-                    .unwrap()
-                    .folds()
-            })
-            .collect();
-        assert!(cusp[0] && !cusp[8], "Bo {bond}: {cusp:?}");
         type Pick = fn(&CapillaryGravityModel) -> (f64, f64);
         let picks: [(&str, Pick); 3] = [
             ("ω₁", |m| {
@@ -280,7 +267,7 @@ fn thin_crescent_models_are_continuous_across_the_cusp_cut() {
 }
 
 /// As the Bond number grows from 10 to 100 a thin crescent's model tends to the gravity solver's at the same fill
-/// (3 mm and 4 mm, 0.6 % and 0.8 % of the section's height; the cusp cut at Bo = 10): ω₁ and m₁ differ by less at
+/// (3 mm and 4 mm, 0.6 % and 0.8 % of the section's height): ω₁ and m₁ differ by less at
 /// each step, about as 1/Bo (as at deeper fills, `crescent_tests`), held to an order between 0.5 and 1.7.
 #[test]
 fn thin_crescent_tends_to_the_gravity_model_as_bo_grows() {

@@ -11,20 +11,41 @@
 //! ([`super::split_point`]); the same fills then mesh with positive Jacobians. The usual cut is tried first, so
 //! every state that meshed with it keeps its mesh exactly.
 //!
+//! ## No corner layers
+//! At a crescent's cuts the mesh has no corner layers (the geometric layers toward both contact lines along the
+//! surface, and toward the surface along the walls): the liquid ends in a cusp there (the meniscus meets the wall at
+//! 0° to 1° or so), where the potential is smooth (in a corner of angle α it goes as ρ^(π/α), so beyond any
+//! degree at α → 0: no singularity for layers to resolve), and the layers only made its first column thinner. Under
+//! refinement (twice the elements, two degrees more) ω₁ of the thinnest crescents moved by up to 7.9e-5 of itself
+//! without the layers against 3.8e-3 with them (1.5 mm at Bo = 10), and every fill down to 1 mm at Bo = 10 and 3 mm
+//! at Bo = 3.4 meshes at the 0.98 cut.
+//!
+//! ## Rounding at the cusp
+//! The model is a function of its input only to the rounding of the cusp: at the quadrature points nearest a contact
+//! line the first column's liquid is a sliver (its thickness grows as the square of the distance from the contact),
+//! and its two sides, the wall and the meniscus, are each evaluated to about 1e-16 m (their coordinates are of the
+//! torus's radius), independently; the sliver's thickness, det J there, and the condensed stiffness of the surface
+//! unknowns at the contact lines take that rounding relative to the sliver, and the condensed stiffness's condition
+//! (1e8 to 1e9) carries it into the modes. With the usual three corner layers the first column was 125 times
+//! narrower and the sliver 1.6e4 times thinner: perturbing the liquid's volume by 1e-13 of itself (the contact lines
+//! moving by about 1e-15 m, the mesh's nodes by less than 1e-14 m, its element counts and cut unchanged) moved ω₁ by
+//! up to 2.7e-4 of itself at 3 mm (Bo = 3.4, 0°) and 1e-5 at 15 mm, and the p, p + 2 estimate by a factor of 9;
+//! without them by 2.3e-6 and 4.4e-8 (tests: `crescent_tests`). Removing the rest would need the sides evaluated
+//! relative to the contact point (the meniscus as an offset from the wall), not done.
+//!
 //! ## The cusp columns
-//! Thinner crescents fold even at the 0.99 cut, and only in the two columns at the contact lines (seen: 0° at Bo =
-//! 3.4 below 1.6 % of the section's height, at Bo = 10 below 1.3 %, det J reaching −2e-13 at the first and last
-//! column's Gauss points nearest the wall). Such a column is a curvilinear triangle: its top, the meniscus's first
-//! element of width w (the first corner layer), meets the wall tangentially at the contact line, and its side on
-//! the wall (the patch's left or right side, the wall's part above the cut, of length ℓ) runs down from there, so
-//! the column's bottom edge starts ℓ below the contact and its far edge joins a wall point ℓ + w down the wall to a
-//! meniscus point w along it: a column sheared by ℓ across a layer whose thickness grows as the square of the
-//! distance from the contact. It folds when ℓ is more than about w (seen at every fill of those tori and both Bond
-//! numbers: folds at ℓ/w = 2.5 and, at the thinnest fills, 1.25; meshes at 0.5 and below), whatever the fill,
-//! because w and ℓ are both fixed shares of the contact region's length. So where every cut of [`SPLIT_FRACTIONS`]
-//! folds, the cut is set from the cusp columns of the last one tried: ℓ = [`CUSP_CUT_SHARES`] of w at each contact
-//! line (the smaller of the two walls' fractions), tried in turn. These are the same single patch and the same
-//! grading; only the cut moves, so a state that meshed before keeps its mesh exactly.
+//! Where every fixed cut folds (none seen since the corner layers went: with them, 0° at Bo = 3.4 below 1.6 % of the
+//! section's height and at Bo = 10 below 1.3 % folded at the 0.99 cut, det J reaching −2e-13 at the first and last
+//! column's Gauss points nearest the wall), the fold is in the two columns at the contact lines. Such a column is a
+//! curvilinear triangle: its top, the meniscus's first element of width w, meets the wall tangentially at the
+//! contact line, and its side on the wall (the patch's left or right side, the wall's part above the cut, of length
+//! ℓ) runs down from there, so the column's bottom edge starts ℓ below the contact and its far edge joins a wall
+//! point ℓ + w down the wall to a meniscus point w along it: a column sheared by ℓ across a layer whose thickness
+//! grows as the square of the distance from the contact. It folded when ℓ was more than about w (folds at ℓ/w = 2.5
+//! and, at the thinnest fills, 1.25; meshes at 0.5 and below), whatever the fill, because w and ℓ are both fixed
+//! shares of the contact region's length. So where every cut of [`SPLIT_FRACTIONS`] folds, the cut is set from the
+//! cusp columns of the last one tried: ℓ = [`CUSP_CUT_SHARES`] of w at each contact line (the smaller of the two
+//! walls' fractions), tried in turn. These are the same single patch and the same grading; only the cut moves.
 
 use crate::error::InputError;
 
@@ -43,6 +64,9 @@ const CHECKED_RULES: [usize; 3] = [8, 10, 12];
 /// thinnest meniscus the solver finds; the smaller shares are there in case).
 const CUSP_CUT_SHARES: [f64; 3] = [0.5, 0.25, 0.1];
 
+/// The corner layers of a crescent's mesh (module docs, "No corner layers").
+const CRESCENT_CORNER_LAYERS: usize = 0;
+
 /// The first mesh of `build` (given the bottom side's largest share of each wall) over [`SPLIT_FRACTIONS`], then
 /// the cuts set from the cusp columns ([`cusp_cut`]), whose Jacobian is positive at every point of
 /// [`CHECKED_RULES`]; an error of building is returned at once, and a mesh that folds at every cut is refused, named
@@ -54,7 +78,7 @@ pub(super) fn first_unfolded(
 ) -> Result<Mesh, InputError> {
     let mut last = None;
     for fraction in SPLIT_FRACTIONS {
-        let mut mesh = build(fraction, spec)?;
+        let mut mesh = build(fraction, spec_at(spec, fraction))?;
         if !folds(&mesh) {
             mesh.crescent = fraction > MAX_SPLIT_FRACTION;
             return Ok(mesh);
@@ -67,7 +91,7 @@ pub(super) fn first_unfolded(
             let Some(fraction) = cusp_cut(&last, tried, share) else {
                 continue;
             };
-            let mut mesh = build(fraction, spec)?;
+            let mut mesh = build(fraction, spec_at(spec, fraction))?;
             if !folds(&mesh) {
                 mesh.crescent = true;
                 return Ok(mesh);
@@ -79,6 +103,19 @@ pub(super) fn first_unfolded(
         fill_height_m,
         "the mesh of this tank folds (non-positive Jacobian) under the meniscus; try another fill or contact angle",
     ))
+}
+
+/// The mesh spec at the cut `fraction`: `spec` at the usual cut, without corner layers at a crescent's
+/// ([`CRESCENT_CORNER_LAYERS`]).
+fn spec_at(spec: MeshSpec, fraction: f64) -> MeshSpec {
+    if fraction > MAX_SPLIT_FRACTION {
+        MeshSpec {
+            corner_layers: CRESCENT_CORNER_LAYERS,
+            ..spec
+        }
+    } else {
+        spec
+    }
 }
 
 /// The bottom side's share of each wall that leaves `share` of the cusp column's width on the wall above each cut,
@@ -137,6 +174,7 @@ impl Mesh {
         max_split: f64,
     ) -> Result<Self, InputError> {
         let h = meniscus.outer_contact_height_from_bottom_m;
+        let spec = spec_at(spec, max_split);
         let mut mesh = Self::build(tank, h, super::TopSide::Annular(meniscus), spec, max_split)?;
         mesh.fill_height = reference_height_m;
         mesh.crescent = max_split > MAX_SPLIT_FRACTION;
