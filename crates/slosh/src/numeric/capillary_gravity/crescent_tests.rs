@@ -99,6 +99,11 @@ fn shallow_torus_crescent_refinement_within_the_estimate() {
                     e.height_from_surface_m,
                 ),
             ] {
+                eprintln!(
+                    "{what}, {name}{}: {:.2} of the estimate",
+                    k + 1,
+                    change.abs() / bound
+                );
                 assert!(
                     change.abs() <= bound,
                     "{what}, {name}{}: {change:e} ({bound:e})",

@@ -34,18 +34,20 @@
 //! relative to the contact point (the meniscus as an offset from the wall), not done.
 //!
 //! ## The cusp columns
-//! Where every fixed cut folds (none seen since the corner layers went: with them, 0° at Bo = 3.4 below 1.6 % of the
-//! section's height and at Bo = 10 below 1.3 % folded at the 0.99 cut, det J reaching −2e-13 at the first and last
-//! column's Gauss points nearest the wall), the fold is in the two columns at the contact lines. Such a column is a
-//! curvilinear triangle: its top, the meniscus's first element of width w, meets the wall tangentially at the
-//! contact line, and its side on the wall (the patch's left or right side, the wall's part above the cut, of length
-//! ℓ) runs down from there, so the column's bottom edge starts ℓ below the contact and its far edge joins a wall
-//! point ℓ + w down the wall to a meniscus point w along it: a column sheared by ℓ across a layer whose thickness
-//! grows as the square of the distance from the contact. It folded when ℓ was more than about w (folds at ℓ/w = 2.5
-//! and, at the thinnest fills, 1.25; meshes at 0.5 and below), whatever the fill, because w and ℓ are both fixed
-//! shares of the contact region's length. So where every cut of [`SPLIT_FRACTIONS`] folds, the cut is set from the
-//! cusp columns of the last one tried: ℓ = [`CUSP_CUT_SHARES`] of w at each contact line (the smaller of the two
-//! walls' fractions), tried in turn. These are the same single patch and the same grading; only the cut moves.
+//! Where every fixed cut folds (none seen without the corner layers, in rings of major radius 2, 4 and 16 section
+//! radii at 0°, 1° and 5°, Bo = 3.4, 10 and 30, fills of 0.1 % to 15 % of the section; with them, 0° at Bo = 3.4
+//! below 1.6 % of the section's height and at Bo = 10 below 1.3 % folded at the 0.99 cut, det J reaching −2e-13 at
+//! the first and last column's Gauss points nearest the wall), the fold is in the two columns at the contact lines.
+//! Such a column is a curvilinear triangle: its top, the meniscus's first element of width w, meets the wall
+//! tangentially at the contact line, and its side on the wall (the patch's left or right side, the wall's part above
+//! the cut, of length ℓ) runs down from there, so the column's bottom edge starts ℓ below the contact and its far
+//! edge joins a wall point ℓ + w down the wall to a meniscus point w along it: a column sheared by ℓ across a layer
+//! whose thickness grows as the square of the distance from the contact. It folded when ℓ was more than about w
+//! (folds at ℓ/w = 2.5 and, at the thinnest fills, 1.25; meshes at 0.5 and below), whatever the fill, because w and
+//! ℓ are both fixed shares of the contact region's length. So where every cut of [`SPLIT_FRACTIONS`] folds, the cut
+//! is set from the cusp columns of the last one tried: ℓ = [`CUSP_CUT_SHARES`] of w at each contact line (the
+//! smaller of the two walls' fractions), tried in turn. These are the same single patch and the same grading; only
+//! the cut moves.
 
 use crate::error::InputError;
 
