@@ -28,7 +28,7 @@
 //! unknowns at the contact lines take that rounding relative to the sliver, and the condensed stiffness's condition
 //! (1e8 to 1e9) carries it into the modes. With the usual three corner layers the first column was 125 times
 //! narrower and the sliver 1.6e4 times thinner: perturbing the liquid's volume by 1e-13 of itself (the contact lines
-//! moving by about 1e-15 m, the mesh's nodes by less than 1e-14 m, its element counts and cut unchanged) moved ω₁ by
+//! moving by about 1e-15 m, the mesh's nodes by about 1e-14 m, its element counts and cut unchanged) moved ω₁ by
 //! up to 2.7e-4 of itself at 3 mm (Bo = 3.4, 0°) and 1e-5 at 15 mm, and the p, p + 2 estimate by a factor of 9;
 //! without them by 2.3e-6 and 4.4e-8 (tests: `crescent_tests`). Removing the rest would need the sides evaluated
 //! relative to the contact point (the meniscus as an offset from the wall), not done.
