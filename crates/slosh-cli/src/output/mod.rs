@@ -2,6 +2,7 @@
 //! [`staged`]), one file replaced by a rename ([`write_file`]), large files past the page cache ([`direct`]); the
 //! progress bar and the display units.
 
+pub mod byte_count;
 pub mod direct;
 pub mod display_units;
 pub mod number;

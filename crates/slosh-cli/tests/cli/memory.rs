@@ -243,3 +243,58 @@ fn the_counted_output_is_within_a_quarter_above_the_written() {
         std::fs::remove_dir_all(dir.join("o")).unwrap();
     }
 }
+
+/// `slosh stability` counts its tables (stability.csv, poles.csv, stability.json) after the analysis and refuses,
+/// before any file is written, tables over the output budget, naming `--step`.
+#[test]
+fn stability_tables_over_the_output_budget_are_refused_and_write_nothing() {
+    let dir = scratch("memory-stability-output");
+    let out = slosh_with_output_budget(&dir, Some("1MB"), &["stability", "--out", "o"]);
+    refused(
+        &out,
+        &[
+            "--step '",
+            "the sweep's 787 analysed points would write about 9.",
+            "(stability.csv 756 kB, poles.csv 2.31 MB, stability.json 6.11 MB)",
+            "at most 1 MB (SLOSH_OUTPUT_BYTES): use a coarser step",
+        ],
+    );
+    assert!(entries(&dir).is_empty(), "wrote {:?}", entries(&dir));
+}
+
+/// The tables' size counted before they are written is at least what is written and at most 25 % more, at a step
+/// whose points are all written to the counter (1 s, 787 points) and at one whose points are sampled (0.25 s,
+/// 3,148 points): refused with the budget one byte below the tables' size, run with 1.25 times it.
+#[test]
+fn stability_counted_output_is_within_a_quarter_above_the_written() {
+    let dir = scratch("memory-stability-counted");
+    let tables = ["stability.csv", "poles.csv", "stability.json"];
+    for step in ["1s", "0.25s"] {
+        let args = ["stability", "--out", "o", "--step", step];
+        let out = slosh_with_output_budget(&dir, None, &args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let written: u64 = tables
+            .iter()
+            .map(|name| std::fs::metadata(dir.join("o").join(name)).unwrap().len())
+            .sum();
+        std::fs::remove_dir_all(dir.join("o")).unwrap();
+        let below = format!("{}B", written - 1);
+        let out = slosh_with_output_budget(&dir, Some(&below), &args);
+        refused(&out, &["--step", "(SLOSH_OUTPUT_BYTES)"]);
+        assert!(entries(&dir).is_empty(), "{step}: {:?}", entries(&dir));
+        let above = format!("{}B", written as f64 * 1.25);
+        let out = slosh_with_output_budget(&dir, Some(&above), &args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{step}: {written} B written: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::remove_dir_all(dir.join("o")).unwrap();
+    }
+}

@@ -3,21 +3,22 @@
 //! whole. timeline.csv and timeline.json grow with the rows (about 1.2 kB and 1.3 kB a row at 3 modes); summary.json,
 //! report.html and the figures do not (each curve is thinned to at most 2,000 points): a few tens of MB at any step.
 //!
-//! Each file is counted by its own writer: the bytes of its header (the file of no rows), and the bytes a row takes
-//! on average over [`SAMPLE_TIMES`] output times spread evenly over the flight (every time when there are fewer),
-//! written to a counter. A row's text depends on its own numbers alone, so the sample's mean is the flight's to
+//! Each file is counted by its own writer ([`byte_count`]): the bytes of its header (the file of no rows), and the
+//! bytes a row takes on average over [`SAMPLE_TIMES`] output times spread evenly over the flight (every time when
+//! there are fewer), written to a counter. A row's text depends on its own numbers alone, so the sample's mean is the flight's to
 //! within the spread of the numbers' lengths; [`MARGIN`] covers that spread. The columns a mission adds for a
 //! tank with an inner wall (each mode's inner wall's wave, empty on other tanks' rows) are counted as every other
 //! cell is, by writing them; in memory they add nothing per row (every mode of a row's model holds its inner wave,
 //! or none, already: [`slosh::mission::memory`]).
 
-use std::io::{self, Write};
+use std::io;
 
 use slosh::mission::output::write_timeline_csv;
 use slosh::mission::{Mission, Timeline};
 
 use crate::input::CliError;
 use crate::input::memory::{self, OUTPUT_BYTES_VAR, format_bytes};
+use crate::output::byte_count::{self, Counter};
 
 /// Output times written to count a row's bytes.
 pub const SAMPLE_TIMES: usize = 2000;
@@ -40,30 +41,15 @@ impl TimelineBytes {
     }
 }
 
-/// A writer that counts the bytes it is given and keeps none.
-#[derive(Default)]
-struct Counter(u64);
-
-impl Write for Counter {
-    fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
-        self.0 += bytes.len() as u64;
-        Ok(bytes.len())
-    }
-
-    fn flush(&mut self) -> io::Result<()> {
-        Ok(())
-    }
-}
-
 /// `timeline` with only the rows of `times`' output times (all of them when `times` is `None`).
 fn with_rows(timeline: &Timeline, n_tanks: usize, times: Option<usize>) -> Timeline {
     let all = timeline.rows.len() / n_tanks.max(1);
     let rows = match times {
         None => Vec::new(),
         Some(k) if k >= all => timeline.rows.clone(),
-        Some(k) => (0..k)
-            .flat_map(|i| {
-                let t = i * all / k;
+        Some(k) => byte_count::sample(all, k)
+            .into_iter()
+            .flat_map(|t| {
                 timeline.rows[t * n_tanks..(t + 1) * n_tanks]
                     .iter()
                     .cloned()
@@ -89,17 +75,15 @@ fn count_file(
     sample: &Timeline,
     write: impl Fn(&Mission, &Timeline, &mut Counter) -> io::Result<()>,
 ) -> io::Result<f64> {
-    let mut header = Counter::default();
-    write(mission, empty, &mut header)?;
-    let mut sampled = Counter::default();
-    write(mission, sample, &mut sampled)?;
-    let per_row = sampled.0.saturating_sub(header.0) as f64 / sample.rows.len().max(1) as f64;
-    let margin = if sample.rows.len() == timeline.rows.len() {
-        1.0
-    } else {
-        MARGIN
-    };
-    Ok(header.0 as f64 + (per_row * timeline.rows.len() as f64 * margin).ceil())
+    let header = byte_count::counted(|out| write(mission, empty, out))?;
+    let sampled = byte_count::counted(|out| write(mission, sample, out))?;
+    Ok(byte_count::scaled(
+        header,
+        sampled,
+        sample.rows.len(),
+        timeline.rows.len(),
+        MARGIN,
+    ))
 }
 
 /// The bytes timeline.csv (and timeline.json, when written) will take.

@@ -1,6 +1,7 @@
 //! `slosh stability`: the closed loop of vehicle, slosh and autopilot over a mission; tables, JSON, plots and a
 //! report, all or nothing.
 
+mod output_size;
 pub mod plots;
 mod report;
 mod summary;
@@ -64,11 +65,13 @@ pub fn run(args: &StabilityArgs) -> Result<(), CliError> {
     let mut progress = Progress::new(0);
     progress.at(0, "flying");
     let result = analyse_mission(&mission, &autopilot, fly, &args.step, &mut progress)?;
+    let summaries = summaries(&mission, &result);
+    // Before the figures and any file: tables over the output budget are refused whole.
+    output_size::check(&mission, &result, &summaries, &args.step)?;
     let figures = plots::figures(&mission, &result);
     // The data files a phase of their own, so that the figures' time left is extrapolated from figures alone.
     progress.phase(1);
     progress.at(0, "stability.csv, poles.csv, stability.json");
-    let summaries = summaries(&mission, &result);
     write_data(staged.dir(), &mission, &result, &summaries)
         .map_err(crate::output::io(staged.dir()))?;
     progress.phase(figures.len() + 1);

@@ -1,13 +1,13 @@
 //! stability.json and the per-point and pole tables of a stability sweep.
 
 use std::fmt::Write as _;
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::Path;
 
 use serde::Serialize;
 use slosh::control::{Autopilot, StabilityPoint, StabilitySweep};
 use slosh::mission::Mission;
-
-use crate::output::outdir;
 
 use super::summary::ManeuverStability;
 
@@ -33,23 +33,79 @@ fn slosh_columns(mission: &Mission, n_modes: usize) -> Vec<(usize, usize)> {
         .collect()
 }
 
+/// Writes stability.csv, poles.csv and stability.json of `result` into `dir`, each streamed to its file.
 pub(super) fn write_data(
     dir: &Path,
     mission: &Mission,
     result: &StabilitySweep,
     summaries: &[ManeuverStability],
 ) -> std::io::Result<()> {
-    let columns = slosh_columns(mission, result.timeline.n_modes);
-    let mut csv = stability_header(mission, &columns);
-    let mut poles = String::from(
-        "maneuver,t_s,mission_time_s,re_1_s,im_rad_s,omega_rad_s,damping_ratio,slosh_tank,slosh_mode\n",
-    );
-    for p in &result.points {
-        stability_row(&mut csv, mission, &columns, p);
-        pole_rows(&mut poles, mission, p);
+    let points = &result.points;
+    write_file(&dir.join("stability.csv"), |out| {
+        write_stability_csv(out, mission, result.timeline.n_modes, points)
+    })?;
+    write_file(&dir.join("poles.csv"), |out| {
+        write_poles_csv(out, mission, points)
+    })?;
+    write_file(&dir.join("stability.json"), |out| {
+        write_stability_json(out, mission, result, summaries, points)
+    })
+}
+
+/// Streams `write` into the file at `path` and flushes it to disk.
+fn write_file(
+    path: &Path,
+    write: impl FnOnce(&mut BufWriter<File>) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let mut out = BufWriter::new(File::create(path)?);
+    write(&mut out)?;
+    out.into_inner().map_err(|e| e.into_error())?.sync_all()
+}
+
+/// stability.csv of `points`: the header, a line a point.
+pub(super) fn write_stability_csv(
+    out: &mut impl Write,
+    mission: &Mission,
+    n_modes: usize,
+    points: &[StabilityPoint],
+) -> std::io::Result<()> {
+    let columns = slosh_columns(mission, n_modes);
+    out.write_all(stability_header(mission, &columns).as_bytes())?;
+    let mut line = String::new();
+    for p in points {
+        line.clear();
+        stability_row(&mut line, mission, &columns, p);
+        out.write_all(line.as_bytes())?;
     }
-    outdir::write_text(&dir.join("stability.csv"), &csv)?;
-    outdir::write_text(&dir.join("poles.csv"), &poles)?;
+    Ok(())
+}
+
+/// poles.csv of `points`: the header, a line a closed-loop pole.
+pub(super) fn write_poles_csv(
+    out: &mut impl Write,
+    mission: &Mission,
+    points: &[StabilityPoint],
+) -> std::io::Result<()> {
+    out.write_all(
+        b"maneuver,t_s,mission_time_s,re_1_s,im_rad_s,omega_rad_s,damping_ratio,slosh_tank,slosh_mode\n",
+    )?;
+    let mut lines = String::new();
+    for p in points {
+        lines.clear();
+        pole_rows(&mut lines, mission, p);
+        out.write_all(lines.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// stability.json of `result` with `points` in place of its points (all of them, or a sample to count).
+pub(super) fn write_stability_json(
+    out: &mut impl Write,
+    mission: &Mission,
+    result: &StabilitySweep,
+    summaries: &[ManeuverStability],
+    points: &[StabilityPoint],
+) -> std::io::Result<()> {
     let record = StabilityRecord {
         mission: &mission.name,
         source: &mission.source,
@@ -59,10 +115,11 @@ pub(super) fn write_data(
         tanks: mission.tanks.iter().map(|t| t.name.as_str()).collect(),
         maneuvers: mission.maneuvers.iter().map(|m| m.name.as_str()).collect(),
         summary: summaries,
-        points: &result.points,
+        points,
         skipped: &result.skipped,
     };
-    outdir::write_json(&dir.join("stability.json"), &record, false)
+    serde_json::to_writer(&mut *out, &record)?;
+    out.write_all(b"\n")
 }
 
 /// A finite number as its shortest round-trip text; an empty cell otherwise.
