@@ -59,6 +59,65 @@ pub fn fly_bytes_per_row(n_modes: usize, timeline_json: bool) -> f64 {
     bytes_per_row(n_modes) + extra.max(figure).max(times) + ALLOCATOR_BYTES_PER_ROW
 }
 
+/// What the system allocator adds to each block, bytes (as [`ALLOCATOR_BYTES_PER_ROW`]): an analysed point holds
+/// [`POINT_BLOCKS`] of them.
+const ALLOCATOR_BYTES_PER_BLOCK: f64 = 16.0;
+
+/// The heap blocks of an analysed point: the box a worker hands it back in, its closed- and open-loop poles, its
+/// slosh poles, its two lists of crossovers and its pitch plane's slosh coordinates.
+const POINT_BLOCKS: f64 = 7.0;
+
+/// The heap a closed-loop sweep holds per analysed point at its peak, bytes, with `n_slosh` slosh coordinates
+/// (every tank's modes: a dry tank has fewer). A point ([`slosh::control::StabilityPoint`]) holds its closed-loop
+/// and open-loop poles (at most 2 per slosh coordinate, 2 for the rigid body, 1 each for the actuator lag, the rate
+/// filter and the integral), a slosh pole and a slosh coordinate per slosh coordinate, and its crossovers of gain
+/// and of phase (at most one each per pole pair and the rigid body's, a bound the analysis never reaches). While the
+/// workers finish, each point is held twice (the box a worker returns it in and the sweep's list, allocated whole
+/// at the start), beside the list of output times (a slice a time) and a worker's list entry. The allocation test
+/// (`input::memory::measured_points`) checks the sum against a sweep's allocations.
+pub fn stability_bytes_per_point(n_slosh: usize) -> f64 {
+    use slosh::control::{Crossover, Pole, SloshPole, StabilityPoint};
+    use std::mem::size_of;
+    let n_states = 2 * n_slosh + 5;
+    let crossovers = 2 * (n_slosh + 1);
+    let heap = 2 * n_states * size_of::<Pole>()
+        + n_slosh * (size_of::<SloshPole>() + size_of::<slosh::control::SloshCoordinate>())
+        + crossovers * size_of::<Crossover>();
+    let held = 2 * size_of::<StabilityPoint>()
+        + size_of::<Box<StabilityPoint>>()
+        + size_of::<&[slosh::mission::TimelineRow]>();
+    (heap + held) as f64 + POINT_BLOCKS * ALLOCATOR_BYTES_PER_BLOCK
+}
+
+/// Refuses, before the closed-loop analysis, a sweep of `points` analysed points of `point_bytes` each
+/// ([`stability_bytes_per_point`]) that, beside the `held_bytes` the flight's rows already take, would exceed the
+/// budget; the error names `field` and `value` (`--step 0.01s` for `slosh stability`, `--stability-step 0.1s` for
+/// `slosh fly`).
+pub fn check_points(
+    points: usize,
+    point_bytes: f64,
+    held_bytes: f64,
+    field: &str,
+    value: impl std::fmt::Display,
+) -> Result<(), CliError> {
+    let budget = table_memory_bytes()?;
+    let bytes = points as f64 * point_bytes;
+    if bytes + held_bytes <= budget {
+        return Ok(());
+    }
+    Err(CliError::input(
+        field,
+        value,
+        format!(
+            "the closed loop would analyse {points} points, about {} in memory ({} with the flight's rows); at most \
+             {} ({TABLE_MEMORY_VAR}): use a coarser step",
+            format_bytes(bytes),
+            format_bytes(bytes + held_bytes),
+            format_bytes(budget)
+        ),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::{bytes_per_row, fly_bytes_per_row};
@@ -141,5 +200,80 @@ mod measured {
                 "{extra:?}: counted / measured {ratio:.3}"
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod measured_points {
+    use super::allocation::{in_own_process, peak_of_fly, peak_of_stability};
+    use super::{bytes_per_row, stability_bytes_per_point};
+
+    /// The heap an output time of `slosh stability` really takes (voyager-1973, 3 modes, 4 tanks: an analysed point
+    /// and its 4 rows): the difference of the peaks allocated at a 0.2 s and a 0.1 s step (787 × 5 and 787 × 10
+    /// points) over the difference of the times. The budget's count (a point and its rows) must cover it, by at
+    /// most 30 % (the point's count bounds the poles and crossovers the analysis finds; measured 5,251 B allocated,
+    /// 5,496 B counted).
+    #[test]
+    fn a_stability_sweep_allocates_what_the_budget_counts() {
+        if !in_own_process(
+            "input::memory::measured_points::a_stability_sweep_allocates_what_the_budget_counts",
+        ) {
+            return;
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("o");
+        let out = out.to_str().unwrap();
+        let mut peaks = Vec::new();
+        for step in ["0.2s", "0.1s"] {
+            let times =
+                (3148.0 - 4.0) / 4.0 * (1.0 / step.trim_end_matches('s').parse::<f64>().unwrap());
+            peaks.push((
+                times,
+                peak_of_stability(&["--step", step, "--out", out]) as f64,
+            ));
+        }
+        let measured = (peaks[1].1 - peaks[0].1) / (peaks[1].0 - peaks[0].0);
+        let counted = stability_bytes_per_point(4 * 3) + 4.0 * bytes_per_row(3);
+        println!("peaks {peaks:?}: {measured:.1} B per output time allocated, {counted} counted");
+        let ratio = counted / measured;
+        assert!(
+            (1.0..=1.3).contains(&ratio),
+            "counted / measured {ratio:.3}"
+        );
+    }
+
+    /// The same for `slosh fly`'s closed loop: the difference of the peaks at `--stability-step` 0.2 s and 0.1 s on
+    /// a 0.1 s flight (the rows the same) over the difference of the analysed points, by at most 30 % (measured
+    /// 2,755 B allocated, 3,448 B counted: fly's peak holds each point once, where the sweep's holds it twice).
+    #[test]
+    fn a_flight_s_closed_loop_allocates_what_the_budget_counts() {
+        if !in_own_process(
+            "input::memory::measured_points::a_flight_s_closed_loop_allocates_what_the_budget_counts",
+        ) {
+            return;
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("o");
+        let out = out.to_str().unwrap();
+        let mut peaks = Vec::new();
+        for (stability_step, points) in [("0.2s", 787.0 * 5.0), ("0.1s", 787.0 * 10.0)] {
+            let args = [
+                "--step",
+                "0.1s",
+                "--stability-step",
+                stability_step,
+                "--out",
+                out,
+            ];
+            peaks.push((points, peak_of_fly(&args) as f64));
+        }
+        let measured = (peaks[1].1 - peaks[0].1) / (peaks[1].0 - peaks[0].0);
+        let counted = stability_bytes_per_point(4 * 3);
+        println!("peaks {peaks:?}: {measured:.1} B per point allocated, {counted} counted");
+        let ratio = counted / measured;
+        assert!(
+            (1.0..=1.3).contains(&ratio),
+            "counted / measured {ratio:.3}"
+        );
     }
 }

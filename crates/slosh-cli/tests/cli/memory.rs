@@ -298,3 +298,44 @@ fn stability_counted_output_is_within_a_quarter_above_the_written() {
         std::fs::remove_dir_all(dir.join("o")).unwrap();
     }
 }
+
+/// The closed loop's analysed points count in the memory budget with the flight's rows, before the analysis:
+/// `slosh stability` names `--step`, `slosh fly` `--stability-step` (787 points at 1 s on the default mission, which
+/// fit with the rows in 5 MB and not in 3 MB, where the rows alone would).
+#[test]
+fn stability_points_over_the_memory_budget_are_refused_before_the_analysis() {
+    let dir = scratch("memory-stability-points");
+    for (args, field) in [
+        (
+            &["stability", "--out", "o", "--step", "1s"][..],
+            "--step '1s'",
+        ),
+        (
+            &["fly", "--out", "o", "--stability-step", "1s"][..],
+            "--stability-step '1s'",
+        ),
+    ] {
+        let out = slosh_with_budget(&dir, Some("3MB"), args);
+        refused(
+            &out,
+            &[
+                field,
+                "the closed loop would analyse 787 points, about 2.71 MB in memory",
+                "at most 3 MB (SLOSH_TABLE_MEMORY): use a coarser step",
+            ],
+        );
+        assert!(
+            entries(&dir).is_empty(),
+            "{args:?} wrote {:?}",
+            entries(&dir)
+        );
+        let out = slosh_with_budget(&dir, Some("5MB"), args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::remove_dir_all(dir.join("o")).unwrap();
+    }
+}

@@ -206,6 +206,18 @@ fn analyse(
     } else {
         usize::MAX
     };
+    // The analysed points beside the rows, before the analysis: every stride-th output time of each maneuver and
+    // its last, at most one an output time.
+    let n_tanks = mission.tanks.len().max(1);
+    let times = timeline.rows.len() / n_tanks;
+    memory::check_points(
+        (times / stride + 2 * mission.maneuvers.len()).min(times),
+        memory::stability_bytes_per_point(n_tanks * timeline.n_modes),
+        timeline.rows.len() as f64
+            * memory::fly_bytes_per_row(timeline.n_modes, !args.no_timeline_json),
+        "--stability-step",
+        &args.stability_step,
+    )?;
     let result = closed_loop(mission, autopilot, timeline, stride, progress)?;
     let summaries = stability::summaries(mission, &result);
     let warnings = stability::warnings(&summaries, &result.autopilot);

@@ -23,7 +23,7 @@ use slosh::mission::{FlyOptions, Mission, MissionError};
 
 use crate::args::StabilityArgs;
 use crate::input::flight::{fly_options, load_autopilot, load_mission};
-use crate::input::{CliError, ranges};
+use crate::input::{CliError, memory, ranges};
 use crate::output::Staged;
 use crate::output::progress::Progress;
 use crate::plot;
@@ -139,6 +139,7 @@ pub fn analyse_mission(
 ) -> Result<StabilitySweep, CliError> {
     let geometry = VehicleGeometry::from_mission(mission).map_err(CliError::Mission)?;
     crate::input::flight::check_table_size(mission, &fly, step_text)?;
+    check_points(mission, &fly, step_text)?;
     let timeline = slosh::mission::fly(mission, &fly)
         .map_err(|e| control_error(mission, ControlError::Mission(e), step_text))?;
     progress.phase(0);
@@ -163,6 +164,20 @@ pub fn analyse_mission(
         &sampling,
     )
     .map_err(|e| control_error(mission, e, step_text))
+}
+
+/// Refuses, before the flight, a sweep whose analysed points (at most one an output time) would not fit in the
+/// memory budget beside the flight's rows ([`memory::check_points`]).
+fn check_points(mission: &Mission, fly: &FlyOptions, step_text: &str) -> Result<(), CliError> {
+    let rows = crate::input::flight::planned_rows(mission, fly, "--step", step_text)?;
+    let n_tanks = mission.tanks.len().max(1);
+    memory::check_points(
+        rows / n_tanks,
+        memory::stability_bytes_per_point(n_tanks * fly.n_modes),
+        rows as f64 * memory::bytes_per_row(fly.n_modes),
+        "--step",
+        step_text,
+    )
 }
 
 fn control_error(mission: &Mission, error: ControlError, step_text: &str) -> CliError {

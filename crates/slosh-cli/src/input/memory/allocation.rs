@@ -109,3 +109,19 @@ pub fn peak_of_fly(args: &[&str]) -> usize {
     crate::commands::fly::run(&args).unwrap();
     peak()
 }
+
+/// The peak bytes allocated while `slosh stability` runs with `args`.
+pub fn peak_of_stability(args: &[&str]) -> usize {
+    use clap::Parser;
+    let words = ["slosh", "stability"]
+        .into_iter()
+        .chain(args.iter().copied());
+    let crate::args::Command::Stability(args) =
+        crate::args::Cli::try_parse_from(words).unwrap().command
+    else {
+        unreachable!("a stability command line")
+    };
+    reset_peak();
+    crate::commands::stability::run(&args).unwrap();
+    peak()
+}
