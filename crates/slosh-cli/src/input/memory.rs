@@ -244,7 +244,7 @@ mod measured_points {
 
     /// The same for `slosh fly`'s closed loop: the difference of the peaks at `--stability-step` 0.2 s and 0.1 s on
     /// a 0.1 s flight (the rows the same) over the difference of the analysed points, by at most 30 % (measured
-    /// 2,755 B allocated, 3,448 B counted: fly's peak holds each point once, where the sweep's holds it twice).
+    /// 2,755 B allocated, 3,448 B counted).
     #[test]
     fn a_flight_s_closed_loop_allocates_what_the_budget_counts() {
         if !in_own_process(
