@@ -9,11 +9,13 @@
 //!
 //! The count runs after the analysis, not before it from the number of output times and a bound on a point's
 //! bytes: a point's text is its numbers' (each 1 to 24 characters in shortest round-trip form) and its closed-loop
-//! poles and margins, whose number only the analysis finds, so a bound before it would be the longest text of
-//! every number, about twice the written size, and would refuse sweeps that fit. Counting after costs no more than
-//! the analysis already did; the memory budget, which is checked before the analysis
-//! ([`crate::input::memory::check_points`]), refuses a step fine enough to fill the default 20 GB first (a point
-//! held takes about as many bytes as it writes, and the memory budget is 2 GB).
+//! poles and crossovers, whose number only the analysis finds. A bound before it, every number at 24 characters,
+//! is 1.55 times the written size of voyager-1973's tables at 1 s (poles.csv 1.97 times, its numbers averaging 11
+//! characters), before any bound on the crossovers, and would refuse sweeps that fit. Counting after costs the
+//! analysis of a sweep that is then refused; the memory budget, checked before the analysis
+//! ([`crate::input::memory::check_points`]), refuses first at the default budgets any step fine enough to fill 20 GB
+//! of tables (a point held takes about 3.4 kB, a third of the 11.7 kB it writes, and the memory budget, 2 GB, is a
+//! tenth of the output's).
 
 use std::io;
 
