@@ -89,6 +89,7 @@ const NEWTON_ITERATIONS: usize = 40;
 /// floor, the integration's error grown over a leg, leaves steps of about 1e-8.
 const STEP_CONVERGED: f64 = 1e-12;
 const STEP_SETTLED: f64 = 1e-7;
+const JACOBIAN_TOL_FACTOR: f64 = 1e3;
 
 /// The equilibrium meniscus of an annular free surface.
 #[derive(Debug, Clone, PartialEq)]
@@ -353,17 +354,8 @@ impl Annulus<'_> {
         Ok([leg(0, Side::Inner)?, leg(1, Side::Outer)?])
     }
 
-    /// The contact conditions' residuals at both walls and the relative volume error, and the contact heights.
-    fn residual(
-        &self,
-        theta: [f64; 2],
-        x: [f64; 3],
-        tol: f64,
-    ) -> Result<([f64; 3], [f64; 2]), Blocked> {
-        self.residual_steps(theta, x, tol, None).map(|r| (r.0, r.1))
-    }
-
-    /// [`Annulus::residual`], replaying `replay` if given, and the legs' steps.
+    /// The contact conditions' residuals at both walls and the relative volume error, the contact heights, and the
+    /// legs' steps, replaying `replay` if given.
     fn residual_steps(
         &self,
         theta: [f64; 2],
@@ -424,7 +416,8 @@ impl Annulus<'_> {
     /// Jacobian (one-sided beside an unknown whose neighbour has no trace).
     fn newton(&self, theta: [f64; 2], mut x: [f64; 3], tol: f64) -> Result<Root, InputError> {
         let report = |why: Blocked| why.error(theta[1]);
-        let (mut f, mut heights) = self.residual(theta, x, tol).map_err(report)?;
+        let (mut f, mut heights, mut steps) =
+            self.residual_steps(theta, x, tol, None).map_err(report)?;
         let norm = |f: &[f64; 3]| f.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
         let mut blocked = None;
         let mut last_step = f64::INFINITY;
@@ -432,42 +425,33 @@ impl Annulus<'_> {
             if norm(&f) < 1e-11 {
                 return Ok((x, heights));
             }
-            // The Jacobian on the current iterate's own discretisation (Opts::replay).
-            let steps = self.residual_steps(theta, x, tol, None).map_err(report)?.2;
-            let mut jac = [[0.0; 3]; 3];
-            for j in 0..3 {
-                let d = self.unknown_step(j, x);
-                let shifted = |by: f64| {
-                    let mut p = x;
-                    p[j] += by;
-                    self.residual_steps(theta, p, tol, Some(&steps))
-                        .map(|r| r.0)
-                };
-                let col = match (shifted(d), shifted(-d)) {
-                    (Ok(p), Ok(m)) => [0, 1, 2].map(|i| (p[i] - m[i]) / (2.0 * d)),
-                    (Ok(p), Err(why)) => {
-                        blocked = Some(why);
-                        [0, 1, 2].map(|i| (p[i] - f[i]) / d)
+            // The Jacobian at a looser tolerance (a quarter of the steps; Newton's convergence needs the slopes to
+            // a few digits, the root is the tight residual's); where any of its traces is blocked (an iterate
+            // beside a state with no surface), at the tolerance itself, whose blocked traces are what a failure is
+            // reported as.
+            let loose = JACOBIAN_TOL_FACTOR * tol;
+            let jac = match self
+                .residual_steps(theta, x, loose, None)
+                .and_then(|(f0, _, st)| self.jacobian(theta, x, (f0, &st), loose))
+            {
+                Ok((jac, None)) => jac,
+                Ok((_, Some(_))) | Err(_) => match self.jacobian(theta, x, (f, &steps), tol) {
+                    Ok((jac, one_sided)) => {
+                        blocked = one_sided.or(blocked);
+                        jac
                     }
-                    (Err(why), Ok(m)) => {
-                        blocked = Some(why);
-                        [0, 1, 2].map(|i| (f[i] - m[i]) / d)
-                    }
-                    (Err(why), Err(_)) => return Err(report(why)),
-                };
-                for i in 0..3 {
-                    jac[i][j] = col[i];
-                }
-            }
+                    Err(why) => return Err(report(why)),
+                },
+            };
             let Some(dx) = solve3(jac, f) else { break };
             last_step = dx.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
             // Damped: halve the step until the residual falls.
             let (mut accepted, mut lambda) = (false, 1.0);
             for _ in 0..30 {
                 let trial = [0, 1, 2].map(|i| x[i] - lambda * dx[i]);
-                match self.residual(theta, trial, tol) {
-                    Ok((tf, th)) if norm(&tf) < norm(&f) => {
-                        (x, f, heights, accepted) = (trial, tf, th, true);
+                match self.residual_steps(theta, trial, tol, None) {
+                    Ok((tf, th, ts)) if norm(&tf) < norm(&f) => {
+                        (x, f, heights, steps, accepted) = (trial, tf, th, ts, true);
                         break;
                     }
                     Ok(_) => {}
@@ -495,6 +479,41 @@ impl Annulus<'_> {
                  number",
             ),
         })
+    }
+
+    /// The forward-difference Jacobian at x from its residual and steps `base` at tolerance `tol`, on x's own
+    /// discretisation (Opts::replay), and why a column was one-sided (its forward neighbour has no trace); Err if
+    /// neither neighbour of an unknown has one.
+    fn jacobian(
+        &self,
+        theta: [f64; 2],
+        x: [f64; 3],
+        base: ([f64; 3], &[Vec<f64>; 2]),
+        tol: f64,
+    ) -> Result<([[f64; 3]; 3], Option<Blocked>), Blocked> {
+        let (f, steps) = base;
+        let mut jac = [[0.0; 3]; 3];
+        let mut one_sided = None;
+        for j in 0..3 {
+            let d = self.unknown_step(j, x);
+            let shifted = |by: f64| {
+                let mut p = x;
+                p[j] += by;
+                self.residual_steps(theta, p, tol, Some(steps)).map(|r| r.0)
+            };
+            let col = match shifted(d) {
+                Ok(p) => [0, 1, 2].map(|i| (p[i] - f[i]) / d),
+                Err(why) => {
+                    one_sided = Some(why);
+                    let m = shifted(-d)?;
+                    [0, 1, 2].map(|i| (f[i] - m[i]) / d)
+                }
+            };
+            for i in 0..3 {
+                jac[i][j] = col[i];
+            }
+        }
+        Ok((jac, one_sided))
     }
 
     /// The core's share ∫ π r² w′ dr of the pocket integral between the legs' starts (none without the core).

@@ -1,7 +1,7 @@
 //! The meridian of an annular free surface traced from the matching radius between the walls to each of its two
 //! contact lines ([`super::annulus`]).
 
-use super::ode::{State, dormand_prince};
+use super::ode::{State, derivative, dormand_prince_from};
 use crate::error::InputError;
 use crate::numeric::AxisymmetricTank;
 
@@ -258,14 +258,15 @@ impl LegEquations {
             }
         };
         push(&mut points, &y, s);
-        let mut steps = Vec::new();
+        // The derivative at y is the next step's first stage (the last of the one before).
+        let (mut steps, mut slope) = (Vec::new(), self.derivative(&y));
         // A leg is at most a few times the gap; 10⁶ steps means it has stalled.
         for _ in 0..1_000_000 {
             let replayed = replay.get(steps.len()).copied();
             if let Some(given) = replayed {
                 h = given;
             }
-            let (next, err) = self.step(&y, h);
+            let (next, err, next_slope) = self.step(&y, &slope, h);
             let scale_err = if replayed.is_some() { 1.0 } else { err / tol };
             if scale_err > 1.0 {
                 h *= (0.9 * scale_err.powf(-0.2)).max(0.2);
@@ -280,7 +281,7 @@ impl LegEquations {
                 return Err(Blocked::Top);
             }
             if event(&next) >= 0.0 {
-                let (hit, dh) = self.locate(&event, &y, h);
+                let (hit, dh) = self.locate(&event, &y, &slope, h);
                 push(&mut points, &hit, s + dh);
                 if walls.angle(side, self.ref_z + hit[1]).abs() < 1e-9 {
                     return Err(Blocked::Horizontal);
@@ -307,7 +308,7 @@ impl LegEquations {
             {
                 return Err(Blocked::TurnsBack);
             }
-            y = next;
+            (y, slope) = (next, next_slope);
             s += h;
             steps.push(h);
             push(&mut points, &y, s);
@@ -319,9 +320,9 @@ impl LegEquations {
 
     /// One Dormand–Prince step and the norm of its embedded error, relative to 1 + |y| in r, z − z_ref and ψ, or
     /// ([`LegEquations::relative`]) to |y| itself in z − z_ref and ψ, as [`super::shooting::Problem::step`].
-    fn step(&self, y: &State, h: f64) -> (State, f64) {
-        // The meridian equations with b = p/2 and z₀ = z_ref read ψ′ = p + Bo (z − z_ref) − sin ψ / r.
-        let (next, e) = dormand_prince(self.bond, 0.5 * self.curvature, y, h);
+    /// `k1` is the derivative at y ([`LegEquations::derivative`]); the derivative at the new state is returned.
+    fn step(&self, y: &State, k1: &State, h: f64) -> (State, f64, State) {
+        let (next, e, k7) = dormand_prince_from(self.bond, 0.5 * self.curvature, y, k1, h);
         let norm = (0..3)
             .map(|j| {
                 let scale = if self.relative && j > 0 {
@@ -332,22 +333,29 @@ impl LegEquations {
                 e[j].abs() / scale
             })
             .fold(0.0, f64::max);
-        (next, norm)
+        (next, norm, k7)
+    }
+
+    /// The meridian equations' derivative at y: with b = p/2 and z₀ = z_ref they read
+    /// ψ′ = p + Bo (z − z_ref) − sin ψ / r.
+    fn derivative(&self, y: &State) -> State {
+        derivative(self.bond, 0.5 * self.curvature, y)
     }
 
     /// The event's root inside a step of length h from y: regula falsi with a bisection guard on the step length,
     /// each trial one Dormand–Prince step from y (as accurate as the steps).
-    fn locate(&self, event: &dyn Fn(&State) -> f64, y: &State, h: f64) -> (State, f64) {
+    fn locate(&self, event: &dyn Fn(&State) -> f64, y: &State, k1: &State, h: f64) -> (State, f64) {
         let (mut lo, mut hi) = (0.0, h);
-        let (mut f_lo, mut f_hi) = (event(y), event(&self.step(y, h).0));
-        let mut best = (self.step(y, h).0, h);
+        let whole = self.step(y, k1, h).0;
+        let (mut f_lo, mut f_hi) = (event(y), event(&whole));
+        let mut best = (whole, h);
         for _ in 0..100 {
             let mut t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
             let inside = (t - lo) * (hi - t) > 0.0;
             if !inside {
                 t = 0.5 * (lo + hi);
             }
-            let trial = self.step(y, t).0;
+            let trial = self.step(y, k1, t).0;
             let f = event(&trial);
             best = (trial, t);
             if f.abs() < 1e-14 || (hi - lo).abs() < 1e-15 {

@@ -6,8 +6,8 @@ pub(super) type State = [f64; 4];
 /// The meridian equations (module docs) in scaled units, in z − z₀, with the pocket integral as fourth component.
 pub(super) fn derivative(bond: f64, b: f64, y: &State) -> State {
     let (r, w, psi) = (y[0], y[1], y[2]);
-    let sin_over_r = if r > 1e-12 { psi.sin() / r } else { b };
     let (s, c) = psi.sin_cos();
+    let sin_over_r = if r > 1e-12 { s / r } else { b };
     [
         c,
         s,
@@ -19,6 +19,22 @@ pub(super) fn derivative(bond: f64, b: f64, y: &State) -> State {
 /// One Dormand–Prince 5(4) step of the meridian equations: the fifth-order state and the embedded error of r,
 /// z − z₀ and ψ.
 pub(super) fn dormand_prince(bond: f64, b: f64, y: &State, h: f64) -> (State, [f64; 3]) {
+    let k1 = derivative(bond, b, y);
+    let (next, err, _) = dormand_prince_from(bond, b, y, &k1, h);
+    (next, err)
+}
+
+/// [`dormand_prince`] given the derivative `k1` at y, returning also the derivative at the new state. Why: the
+/// method's last stage is the next step's first (Dormand & Prince 1980, "first same as last"), and a rejected step
+/// or a located event retries from the same y, so a trace needs six evaluations a step rather than seven; the
+/// results are the same to the bit.
+pub(super) fn dormand_prince_from(
+    bond: f64,
+    b: f64,
+    y: &State,
+    k1: &State,
+    h: f64,
+) -> (State, [f64; 3], State) {
     let f = |y: &State| derivative(bond, b, y);
     let add = |k: &[(&State, f64)]| {
         let mut out = *y;
@@ -29,29 +45,28 @@ pub(super) fn dormand_prince(bond: f64, b: f64, y: &State, h: f64) -> (State, [f
         }
         out
     };
-    let k1 = f(y);
-    let k2 = f(&add(&[(&k1, 1.0 / 5.0)]));
-    let k3 = f(&add(&[(&k1, 3.0 / 40.0), (&k2, 9.0 / 40.0)]));
+    let k2 = f(&add(&[(k1, 1.0 / 5.0)]));
+    let k3 = f(&add(&[(k1, 3.0 / 40.0), (&k2, 9.0 / 40.0)]));
     let k4 = f(&add(&[
-        (&k1, 44.0 / 45.0),
+        (k1, 44.0 / 45.0),
         (&k2, -56.0 / 15.0),
         (&k3, 32.0 / 9.0),
     ]));
     let k5 = f(&add(&[
-        (&k1, 19372.0 / 6561.0),
+        (k1, 19372.0 / 6561.0),
         (&k2, -25360.0 / 2187.0),
         (&k3, 64448.0 / 6561.0),
         (&k4, -212.0 / 729.0),
     ]));
     let k6 = f(&add(&[
-        (&k1, 9017.0 / 3168.0),
+        (k1, 9017.0 / 3168.0),
         (&k2, -355.0 / 33.0),
         (&k3, 46732.0 / 5247.0),
         (&k4, 49.0 / 176.0),
         (&k5, -5103.0 / 18656.0),
     ]));
     let fifth = add(&[
-        (&k1, 35.0 / 384.0),
+        (k1, 35.0 / 384.0),
         (&k3, 500.0 / 1113.0),
         (&k4, 125.0 / 192.0),
         (&k5, -2187.0 / 6784.0),
@@ -68,8 +83,8 @@ pub(super) fn dormand_prince(bond: f64, b: f64, y: &State, h: f64) -> (State, [f
         11.0 / 84.0 - 187.0 / 2100.0,
         -1.0 / 40.0,
     ];
-    let ks = [&k1, &k2, &k3, &k4, &k5, &k6, &k7];
+    let ks = [k1, &k2, &k3, &k4, &k5, &k6, &k7];
     // The pocket integral is an output, not a state the others depend on: its error is controlled through r, z.
     let err = std::array::from_fn(|j| ks.iter().zip(e).map(|(k, c)| c * k[j]).sum::<f64>() * h);
-    (fifth, err)
+    (fifth, err, k7)
 }

@@ -1,7 +1,7 @@
 //! The shooting problem: the meridian traced from the apex to the wall, and the events that end it.
 
 use super::axis_core::Core;
-use super::ode::{State, dormand_prince};
+use super::ode::{State, derivative, dormand_prince_from};
 use super::wall::Wall;
 use super::{AXIS_MAX_BOND, CORE_CONTINUATION_STEPS, CORE_SLOPE_RAD, GRAZING_RAD};
 use crate::error::InputError;
@@ -215,9 +215,11 @@ impl Problem<'_> {
             push(&mut points, &[0.0; 4], 0.0);
         }
         push(&mut points, &y, s);
+        // The derivative at y, the first stage of the next step (the last of the one before).
+        let mut slope = derivative(self.bond, b, &y);
         // The meridian is at most a few times the tank's size; 10⁶ steps means it has stalled.
         for _ in 0..1_000_000 {
-            let (next, err) = self.step(b, &y, h);
+            let (next, err, next_slope) = self.step(b, &y, &slope, h);
             let scale_err = err / tol;
             if scale_err > 1.0 {
                 h *= (0.9 * scale_err.powf(-0.2)).max(0.2);
@@ -232,14 +234,14 @@ impl Problem<'_> {
                 return Err(NoContact::Top);
             }
             if self.event(stop, z0, &next) >= 0.0 {
-                let (hit, dh) = self.locate(b, z0, stop, &y, h);
+                let (hit, dh) = self.locate(b, z0, stop, (&y, &slope), h);
                 push(&mut points, &hit, s + dh);
                 return self.finish(z0, hit, s + dh, points);
             }
             if next[0] <= 0.0 || next[2].abs() > 1.5 * std::f64::consts::PI {
                 return Err(NoContact::TurnsBack);
             }
-            y = next;
+            (y, slope) = (next, next_slope);
             s += h;
             push(&mut points, &y, s);
             h *= (0.9 * scale_err.max(1e-10).powf(-0.2)).min(4.0);
@@ -272,20 +274,27 @@ impl Problem<'_> {
 
     /// The wall crossing inside a step of length h from y: the secant method on the step length, each trial one
     /// Dormand–Prince step from y (so the crossing is as accurate as the steps).
-    pub(super) fn locate(&self, b: f64, z0: f64, stop: Stop, y: &State, h: f64) -> (State, f64) {
+    /// `from` is y and the derivative there.
+    pub(super) fn locate(
+        &self,
+        b: f64,
+        z0: f64,
+        stop: Stop,
+        from: (&State, &State),
+        h: f64,
+    ) -> (State, f64) {
+        let (y, k1) = from;
         let (mut lo, mut hi) = (0.0, h);
-        let (mut f_lo, mut f_hi) = (
-            self.event(stop, z0, y),
-            self.event(stop, z0, &self.step(b, y, h).0),
-        );
-        let mut best = (self.step(b, y, h).0, h);
+        let whole = self.step(b, y, k1, h).0;
+        let (mut f_lo, mut f_hi) = (self.event(stop, z0, y), self.event(stop, z0, &whole));
+        let mut best = (whole, h);
         for _ in 0..100 {
             // Illinois-free regula falsi with a bisection guard.
             let mut t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
             if !(t > lo && t < hi) {
                 t = 0.5 * (lo + hi);
             }
-            let trial = self.step(b, y, t).0;
+            let trial = self.step(b, y, k1, t).0;
             let f = self.event(stop, z0, &trial);
             best = (trial, t);
             if f.abs() < 1e-14 || hi - lo < 1e-15 {
@@ -306,8 +315,9 @@ impl Problem<'_> {
     /// One Dormand–Prince 5(4) step: the fifth-order state and the norm of the embedded error, relative to 1 + |y|
     /// in each of r, z − z₀, ψ; above [`AXIS_MAX_BOND`] relative to |y| itself in z − z₀ and ψ, which grow from
     /// [`CORE_SLOPE_RAD`] (module docs: an error there grows with the solution, so must be small beside it).
-    pub(super) fn step(&self, b: f64, y: &State, h: f64) -> (State, f64) {
-        let (next, e) = dormand_prince(self.bond, b, y, h);
+    /// `k1` is the derivative at y; the derivative at the new state is returned ([`dormand_prince_from`]).
+    pub(super) fn step(&self, b: f64, y: &State, k1: &State, h: f64) -> (State, f64, State) {
+        let (next, e, k7) = dormand_prince_from(self.bond, b, y, k1, h);
         let relative = self.core.is_some();
         let norm = (0..3)
             .map(|j| {
@@ -319,6 +329,6 @@ impl Problem<'_> {
                 e[j].abs() / scale
             })
             .fold(0.0, f64::max);
-        (next, norm)
+        (next, norm, k7)
     }
 }
