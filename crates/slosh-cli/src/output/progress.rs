@@ -84,15 +84,18 @@ impl Progress {
         });
     }
 
-    /// Marks `what` as the item now being worked on, `done` items finished before it.
+    /// Marks `what` as the item now being worked on, `done` items finished before it. Drawn at once when it begins
+    /// a new kind of work ([`kind`]: the flight, the tables, the figures, the report), however soon after the last
+    /// redraw, so that every stage shows; within a kind at most every [`REDRAW`].
     pub fn at(&mut self, done: usize, what: &str) {
         let enabled = self.enabled;
         self.with(|s| {
             s.done = done.min(s.total);
+            let new_kind = kind(&s.what) != kind(what);
             if s.what != what {
                 s.what = what.to_string();
             }
-            if enabled && s.drawn.is_none_or(|t| t.elapsed() >= REDRAW) {
+            if enabled && (new_kind || s.drawn.is_none_or(|t| t.elapsed() >= REDRAW)) {
                 s.draw();
             }
         });
@@ -119,6 +122,11 @@ impl State {
         );
         let _ = write!(std::io::stderr(), "\r\x1b[2K{text}");
     }
+}
+
+/// The kind of work an item names: its text up to the first `/` (`plots/wave` and `plots/force` are one kind).
+fn kind(what: &str) -> &str {
+    what.split('/').next().unwrap_or(what)
 }
 
 /// The bar's text for `done` of `total` items of a phase that has run `elapsed`: after a second, the time left at
@@ -159,6 +167,13 @@ impl Drop for Progress {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn figures_are_one_kind_of_work_and_the_report_another() {
+        assert_eq!(kind("plots/wave"), kind("plots/force"));
+        assert_ne!(kind("plots/force"), kind("report.html"));
+        assert_ne!(kind("flying"), kind("closed loop"));
+    }
 
     #[test]
     fn no_time_in_the_first_second() {

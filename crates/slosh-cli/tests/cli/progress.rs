@@ -40,13 +40,19 @@ fn fly_draws_its_bar_on_a_terminal_and_clears_it_before_the_summary() {
     );
     let text = String::from_utf8(out.stdout).unwrap();
     let clear = "\r\x1b[2K";
-    // The bar redraws in place (a carriage return and an erase, never a new line), from the flight to the report
-    // (a phase shorter than a redraw's 50 ms, such as this closed loop at times, may not be drawn).
+    // The bar redraws in place (a carriage return and an erase, never a new line), from the flight to the report;
+    // each kind of work is drawn as it begins, however soon after the last redraw.
     let first_summary = text.find("voyager-1973: ").expect("the summary");
     let bars = &text[..first_summary];
     assert!(bars.starts_with(clear), "{bars:?}");
     assert!(!bars.contains('\n'), "the bar wrote a new line: {bars:?}");
-    for phase in ["flying", "plots/", "report.html"] {
+    for phase in [
+        "flying",
+        "closed loop",
+        "timeline.csv",
+        "plots/",
+        "report.html",
+    ] {
         assert!(bars.contains(phase), "no '{phase}' in the bar: {bars:?}");
     }
     for drawn in bars.split(clear).filter(|b| !b.is_empty()) {
