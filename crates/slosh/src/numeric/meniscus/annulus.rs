@@ -33,8 +33,14 @@
 //! stalled at Bo = 100). Each end is sought as in [`super`]: where the meridian crosses the wall, or, at a grazing
 //! contact angle (within 10° of 0° or 180°), where it reaches the contact angle's steepness. The integration is
 //! that of [`super`] (Dormand–Prince 5(4), the same tolerance and error estimate: the change of the contact
-//! heights when the solve is repeated at a 100 times looser tolerance); the Jacobian's differences replay the
-//! iterate's own steps ([`super::annulus_trace::Opts`]).
+//! heights when the solve is repeated at a 100 times looser tolerance). The Jacobian is by forward differences on
+//! traces at `JACOBIAN_TOL_FACTOR` (1000) times the tolerance, whose differences replay the iterate's own steps
+//! ([`super::annulus_trace::Opts`]): Newton needs the slopes to a few digits only, the root is the tight residual's,
+//! and such traces take a quarter of the steps (measured: roots within 0.008 of the estimate of the central
+//! differences at the tolerance itself, on 252 states of an annular cylinder and a torus from Bo = −5 to 10⁴, 0° to
+//! 150°, 10 % to 90 % full, none found by one and refused by the other; the solve 3.6 times fewer instructions at
+//! Bo = 10³). Beside a state with no surface, where a loose trace may be blocked and a tight one not, the Jacobian
+//! is taken at the tolerance itself.
 //!
 //! ## Large Bond numbers
 //! Above Bo = [`ANNULUS_MAX_BOND`] (100) the surface is flat to within e^{−√Bo x} but for a layer of the capillary
@@ -89,6 +95,7 @@ const NEWTON_ITERATIONS: usize = 40;
 /// floor, the integration's error grown over a leg, leaves steps of about 1e-8.
 const STEP_CONVERGED: f64 = 1e-12;
 const STEP_SETTLED: f64 = 1e-7;
+/// The Jacobian's traces are at this many times the tolerance (module docs, "Solution").
 const JACOBIAN_TOL_FACTOR: f64 = 1e3;
 
 /// The equilibrium meniscus of an annular free surface.
@@ -412,8 +419,8 @@ impl Annulus<'_> {
         Ok(root)
     }
 
-    /// The root from `x` at contact angles `theta` and tolerance `tol`: damped Newton with a central-difference
-    /// Jacobian (one-sided beside an unknown whose neighbour has no trace).
+    /// The root from `x` at contact angles `theta` and tolerance `tol`: damped Newton with a forward-difference
+    /// Jacobian (module docs; backward beside an unknown whose forward neighbour has no trace).
     fn newton(&self, theta: [f64; 2], mut x: [f64; 3], tol: f64) -> Result<Root, InputError> {
         let report = |why: Blocked| why.error(theta[1]);
         let (mut f, mut heights, mut steps) =
