@@ -150,7 +150,8 @@ const STORED: [Stored; 120] = [
 /// estimated; above Bo = 100 it is Bo times the flat height's offset, so its error that times a height's), and the
 /// estimate to half itself. Seen: 4.6e-4 of the estimate in the heights (the stored values' 14 digits); with the
 /// Jacobian kept between iterates while its steps contract tenfold (the chord method), 3.5e-3 and 9e-13 in the
-/// curvature sum, and 9e-2 and 1.4e-9 where a small residual after such a step was taken as converged.
+/// curvature sum, and 9e-2 and 1.4e-9 where a small residual after such a step was taken as converged; with the
+/// forward-difference Jacobian on looser traces (the solver now), 7.7e-3 and 2.4e-12.
 #[test]
 fn the_solve_keeps_the_stored_roots() {
     let tanks = tanks();
@@ -187,6 +188,25 @@ fn the_solve_keeps_the_stored_roots() {
         "worst: heights {:e} of the estimate, curvature {:e}",
         worst[0], worst[1]
     );
+}
+
+/// Beside a state with no surface the Jacobian's looser traces may be blocked where the tolerance's are not (here
+/// the outer contact line 0.03 L below the top, Bo = 10, 0°, 90 % full: a loose trace of an iterate reached the
+/// top), and the Jacobian is then taken at the tolerance: the meniscus is found, at the heights the central
+/// differences at the tolerance gave (stored).
+#[test]
+fn a_surface_beside_the_top_is_still_found() {
+    let tank = &tanks()[0];
+    let m = solve_annular(tank, &input(0.9 * tank.capacity_m3(), 10.0, 0.0, 1.0)).unwrap();
+    let (z_i, z_o, estimate) = (
+        3.895399263483009,
+        3.9690396945020123,
+        2.5614753934301003e-10,
+    );
+    let moved = (m.inner_contact_height_from_bottom_m - z_i)
+        .abs()
+        .max((m.outer_contact_height_from_bottom_m - z_o).abs());
+    assert!(moved <= 0.1 * estimate, "moved {moved:e}");
 }
 
 /// Prints the grid's table (run with `--ignored --nocapture` on the solver whose values are to be stored).
