@@ -711,15 +711,42 @@ fn pitch_energy(problem: &SurfaceProblem, rotation: &DVector<f64>) -> Option<f64
     Some(problem.wall_inner_energy + rotation.dot(&solution))
 }
 
-/// Height of the liquid's centre of mass above the tank's lowest point, by Gauss quadrature over the mesh.
+/// Height of the liquid's centre of mass above the tank's lowest point, by Gauss quadrature over the mesh. Each
+/// patch's sides are evaluated once per element column and row and quadrature node, as in the assembly
+/// ([`crate::numeric::mesh::patch::Patch::xi_sides`]): the map at a point is the blend of the two
+/// ([`Mesh::map`]'s, to the bit), and a curved meniscus's side costs an integration step per evaluation.
 fn liquid_cg_height_m(mesh: &Mesh, p: usize) -> f64 {
     let rule = gauss_legendre(p + 2);
+    let sides: Vec<_> = mesh
+        .patches()
+        .iter()
+        .map(|(i0, j0, patch)| {
+            let xi: Vec<Vec<_>> = (0..patch.ns)
+                .map(|i| rule.iter().map(|&(x, _)| patch.xi_sides(i, x)).collect())
+                .collect();
+            let eta: Vec<Vec<_>> = (0..patch.nt)
+                .map(|j| rule.iter().map(|&(y, _)| patch.eta_sides(j, y)).collect())
+                .collect();
+            (*i0, *j0, patch, xi, eta)
+        })
+        .collect();
+    // The patch holding element (i, j) and its local indices, as Mesh::map finds it; None in a hole.
+    let find = |i: usize, j: usize| {
+        sides
+            .iter()
+            .find(|(i0, j0, p, ..)| (*i0..i0 + p.ns).contains(&i) && (*j0..j0 + p.nt).contains(&j))
+            .map(|(i0, j0, patch, xi, eta)| (*patch, &xi[i - i0], &eta[j - j0]))
+    };
     let (mut volume, mut moment) = (0.0, 0.0);
     for j in 0..mesh.nt {
         for i in 0..mesh.ns {
-            for &(x, wx) in &rule {
-                for &(y, wy) in &rule {
-                    let (pt, jac) = mesh.map(i, j, x, y);
+            let element = find(i, j);
+            for (qx, &(_, wx)) in rule.iter().enumerate() {
+                for (qy, &(_, wy)) in rule.iter().enumerate() {
+                    let (pt, jac) = element
+                        .map_or(([0.0; 2], [[0.0; 2]; 2]), |(patch, xi, eta)| {
+                            patch.blend(&xi[qx], &eta[qy])
+                        });
                     let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
                     let dv = wx * wy * pt[0] * det;
                     volume += dv;
