@@ -34,12 +34,12 @@
 //! contact angle (within 10° of 0° or 180°), where it reaches the contact angle's steepness. The integration is
 //! that of [`super`] (Dormand–Prince 5(4), the same tolerance and error estimate: the change of the contact
 //! heights when the solve is repeated at a 100 times looser tolerance). The Jacobian is by forward differences on
-//! traces at `JACOBIAN_TOL_FACTOR` (1000) times the tolerance, whose differences replay the iterate's own steps
+//! traces at `JACOBIAN_TOL_FACTOR` (10⁴) times the tolerance, whose differences replay the iterate's own steps
 //! ([`super::annulus_trace::Opts`]): Newton needs the slopes to a few digits only, the root is the tight residual's,
-//! and such traces take a quarter of the steps (measured: roots within 0.008 of the estimate of the central
-//! differences at the tolerance itself, on 252 states of an annular cylinder and a torus from Bo = −5 to 10⁴, 0° to
-//! 150°, 10 % to 90 % full, none found by one and refused by the other; the solve 3.6 times fewer instructions at
-//! Bo = 10³). Beside a state with no surface, where a loose trace may be blocked and a tight one not, the Jacobian
+//! and such traces take a sixth of the steps (10⁴ to the power 1/5; measured: roots within 0.013 of the estimate of
+//! the central differences at the tolerance itself, on 252 states of an annular cylinder and a torus from Bo = −5 to
+//! 10⁴, 0° to 150°, 10 % to 90 % full, none found by one and refused by the other; the solve 4.1 times fewer
+//! instructions at Bo = 10³, 76 M against 313 M; at 1000 times the tolerance, 86 M). Beside a state with no surface, where a loose trace may be blocked and a tight one not, the Jacobian
 //! is taken at the tolerance itself.
 //!
 //! ## Large Bond numbers
@@ -96,7 +96,7 @@ const NEWTON_ITERATIONS: usize = 40;
 const STEP_CONVERGED: f64 = 1e-12;
 const STEP_SETTLED: f64 = 1e-7;
 /// The Jacobian's traces are at this many times the tolerance (module docs, "Solution").
-const JACOBIAN_TOL_FACTOR: f64 = 1e3;
+const JACOBIAN_TOL_FACTOR: f64 = 1e4;
 
 /// The equilibrium meniscus of an annular free surface.
 #[derive(Debug, Clone, PartialEq)]
@@ -432,7 +432,7 @@ impl Annulus<'_> {
             if norm(&f) < 1e-11 {
                 return Ok((x, heights));
             }
-            // The Jacobian at a looser tolerance (a quarter of the steps; Newton's convergence needs the slopes to
+            // The Jacobian at a looser tolerance (a sixth of the steps; Newton's convergence needs the slopes to
             // a few digits, the root is the tight residual's); where any of its traces is blocked (an iterate
             // beside a state with no surface), at the tolerance itself, whose blocked traces are what a failure is
             // reported as.

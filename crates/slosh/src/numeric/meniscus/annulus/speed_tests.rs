@@ -151,7 +151,7 @@ const STORED: [Stored; 120] = [
 /// estimate to half itself. Seen: 4.6e-4 of the estimate in the heights (the stored values' 14 digits); with the
 /// Jacobian kept between iterates while its steps contract tenfold (the chord method), 3.5e-3 and 9e-13 in the
 /// curvature sum, and 9e-2 and 1.4e-9 where a small residual after such a step was taken as converged; with the
-/// forward-difference Jacobian on looser traces (the solver now), 7.7e-3 and 2.4e-12.
+/// forward-difference Jacobian on traces at 10⁴ times the tolerance (the solver now), 7.7e-3 and 1.6e-12.
 #[test]
 fn the_solve_keeps_the_stored_roots() {
     let tanks = tanks();
