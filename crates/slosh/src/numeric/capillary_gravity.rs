@@ -62,6 +62,10 @@
 //! widened by 1e-7 of each quantity ([`CURVED_FLOOR`] says why); the meniscus is integrated to 1e-11, far below it.
 //! The pencil is solved on the Cholesky factor of K, not of B ([`Modes::solve`]), which keeps the rounding error of
 //! the lowest modes at their own scale.
+//!
+//! ## Range
+//! A torus (walls meeting at the bottom) is solved from 0.5 % of its height ([`MIN_FILL_WALLS_MEETING`]), as by the
+//! gravity solver: below it the crescent's rounding at its cusps outgrows the estimate (`THINNEST_CRESCENT_PROBLEM`).
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
@@ -73,7 +77,9 @@ use super::geometry::AxisymmetricTank;
 use super::meniscus::{self, AnnularMeniscus, Meniscus, MeniscusInput};
 use super::mesh::Mesh;
 use super::quadrature::{LagrangeBasis, gauss_legendre, gll_nodes};
-use super::solver::{ModelErrors, Resolution, check_mode_count, estimate, resolved};
+use super::solver::{
+    MIN_FILL_WALLS_MEETING, ModelErrors, Resolution, check_mode_count, estimate, resolved,
+};
 
 /// How the contact line moves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -191,6 +197,13 @@ impl CapillaryGravitySolver {
         input: &MeniscusInput,
     ) -> Result<CapillaryGravityModel, InputError> {
         let reference = tank.height_for_volume_m(input.liquid_volume_m3)?;
+        if tank.walls_meet_at_bottom() && reference < MIN_FILL_WALLS_MEETING * tank.height_m() {
+            return Err(InputError::new(
+                "fill_height_m",
+                reference,
+                THINNEST_CRESCENT_PROBLEM,
+            ));
+        }
         let spec = self.resolution.mesh;
         let (meniscus, mesh) = if tank.is_annular() {
             let m = meniscus::solve_annular(tank, input)?;
@@ -311,6 +324,15 @@ impl CapillaryGravitySolver {
         Ok(model)
     }
 }
+
+/// Why a fill below [`MIN_FILL_WALLS_MEETING`] (0.5 %) of a torus's height is refused, as the gravity solver refuses
+/// it: the liquid is a crescent ending in a cusp at both walls, whose elements there are slivers; their sides'
+/// rounding moves the model, and the p, p + 2 difference with it, so that under volumes differing by 1e-13 of
+/// themselves a crescent of 0.3 % of the height (1.5 mm in a section of 0.5 m, Bo = 10) moved under refinement by up
+/// to 16 times its estimate, and at 0.4 % 1.3 times, while from 0.5 % it stayed within 0.64 of it (Bo = 3.37 to
+/// 100; `crescent_thin_tests`).
+const THINNEST_CRESCENT_PROBLEM: &str = "is below 0.5 % of the tank's height: where the inner and outer walls meet at \
+     the bottom (a torus) the capillary-gravity model's error estimate holds from 0.5 % of the height";
 
 /// The relative error floor of a curved meniscus's model: under refinement (twice the elements, two degrees more)
 /// its outputs moved by up to 2e-8 relative where the degree pair p, p + 2 differed by less than the gravity solver's

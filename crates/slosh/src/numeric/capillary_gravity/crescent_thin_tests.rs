@@ -139,13 +139,12 @@ fn model(ring: &AxisymmetricTank, s: &MeniscusInput) -> CapillaryGravityModel {
         .unwrap()
 }
 
-/// Refinement at the thinnest crescents (3 mm to 8.5 mm at Bo = 3.37, 1.5 mm to 8 mm at Bo = 10; twice the
+/// Refinement at the thinnest crescents (3 mm to 8.5 mm at Bo = 3.37, 2.5 mm to 8 mm at Bo = 10; twice the
 /// elements, two degrees more, [`base_and_refined`], whose finer mesh takes its own cut): every mode's ω, m and d
 /// and the fixed mass move by less than the estimate ([`CRESCENT_CUSP_FACTOR`]; seen: at most 0.37 of it, d₁ at 6 mm
-/// and Bo = 10; ω₁ by up to 7.9e-5 of itself, at 1.5 mm and
-/// Bo = 10), and the masses add up to the liquid's. The thinnest fills: at
-/// Bo = 3.37 the thinnest whose meniscus the solver finds, 3 mm (0.6 % of the section's height), and at Bo = 10,
-/// 1.5 mm.
+/// and Bo = 10), and the masses add up to the liquid's. The thinnest fills: at Bo = 3.37 the thinnest whose meniscus
+/// the solver finds, 3 mm (0.6 % of the section's height), and at Bo = 10 the model's floor, 2.5 mm (0.5 %,
+/// [`crescents_below_half_a_percent_are_refused`]).
 #[test]
 fn thinnest_crescents_refine_within_the_estimate() {
     let ring = ring();
@@ -154,8 +153,7 @@ fn thinnest_crescents_refine_within_the_estimate() {
         (0.006, 3.37),
         (0.0075, 3.37),
         (0.0085, 3.37),
-        (0.0015, 10.0),
-        (0.002, 10.0),
+        (0.00251, 10.0),
         (0.004, 10.0),
         (0.006, 10.0),
         (0.008, 10.0),
@@ -288,5 +286,60 @@ fn thin_crescent_tends_to_the_gravity_model_as_bo_grows() {
             (0.5..1.7).contains(&order),
             "h {h}: order {order} ({diffs:?})"
         );
+    }
+}
+
+/// Below 0.5 % of the torus's height the model is refused, as the gravity solver refuses it ([`MIN_FILL_WALLS_MEETING`]):
+/// there (1.5 mm and 2 mm of a 0.5 m section at Bo = 10, where the meniscus exists and meshes) the crescent's rounding
+/// at its cusps moved the refined model by up to 16 and 1.3 times the estimate under volumes differing by k·1e-13 of
+/// themselves, k = 0..7. From the floor up the estimate holds under the same perturbations (seen: at most 0.64 of it,
+/// 3 mm and Bo = 10): checked here at the thinnest fills, k = 1..4.
+#[test]
+fn crescents_below_half_a_percent_are_refused() {
+    let ring = ring();
+    let solver = CapillaryGravitySolver::new(3, ContactLine::Free).unwrap();
+    for h in [0.0015, 0.002, 0.00249] {
+        let err = solver
+            .model(&ring, &state(&ring, h, 0.0, 10.0))
+            .unwrap_err();
+        assert_eq!(err.field, "fill_height_m", "h {h}");
+        assert!(err.problem.contains("0.5 %"), "h {h}: {err:?}");
+    }
+    for (h, bond) in [(0.00251, 10.0), (0.00251, 30.0), (0.003, 3.37), (0.003, 10.0)] {
+        for k in 1..=4 {
+            let mut s = state(&ring, h, 0.0, bond);
+            s.liquid_volume_m3 *= 1.0 + 1e-13 * k as f64;
+            let (base, refined) = base_and_refined(&ring, &s, ContactLine::Free);
+            let what = format!("h {h}, Bo {bond}, volume + {k}e-13");
+            for (j, (a, b)) in base
+                .model
+                .modes
+                .iter()
+                .zip(&refined.model.modes)
+                .enumerate()
+            {
+                let e = base.error.modes[j];
+                for (name, change, bound) in [
+                    ("ω", a.omega_rad_s - b.omega_rad_s, e.omega_rad_s),
+                    ("m", a.mass_kg - b.mass_kg, e.mass_kg),
+                    (
+                        "d",
+                        a.height_from_surface_m - b.height_from_surface_m,
+                        e.height_from_surface_m,
+                    ),
+                ] {
+                    assert!(
+                        change.abs() <= bound,
+                        "{what}, {name}{}: {change:e} ({bound:e})",
+                        j + 1
+                    );
+                }
+            }
+            let change = base.model.fixed_mass_kg - refined.model.fixed_mass_kg;
+            assert!(
+                change.abs() <= base.error.fixed_mass_kg,
+                "{what}: m₀ {change:e}"
+            );
+        }
     }
 }
