@@ -5,13 +5,15 @@
 //! - Half-full cylinder (depth = radius) of water at a 0° contact angle, free contact line, at Bo = 1, 10³ and 10⁴,
 //!   and a half-full sphere at 30° and Bo = 10⁴ (the graded wall layer): each at most 20 ms on one core.
 //! - Half-full annular cylinder (radii 1 and 3) and torus (major radius 4, section 1), both of Bond length 1, at 0°
-//!   and Bo = 10³ (the annular meniscus's closed-form middle, the surface graded to both wall layers): 27.1 and
-//!   29.6 ms, 1.9 and 2.1 times the cylinder at Bo = 10³ in the same run (14.4 ms; 2026-12-24 21:15 UTC, load 2.6–2.9,
-//!   `taskset -c 1`), so above the 20 ms aimed at; the build before gave 49.8 and 63.0 ms, 3.2 and 4.1 times its
-//!   cylinder's 15.4 ms in the same minutes. Counted by `valgrind --tool=callgrind` (repeatable whatever the load):
-//!   342 and 354 M instructions a state against the cylinder's 170 M, of which the annular meniscus is 86 and
-//!   128 M (313 and 449 M before its Jacobian was taken on looser traces); most of the rest is the condensation
-//!   onto the surface's 121 unknowns (15 surface elements, two graded wall layers, against the cylinder's 8).
+//!   and Bo = 10³ (the annular meniscus's closed-form middle, the surface graded to both wall layers): 28.7 and
+//!   25.5 ms against the cylinder's 20.6 ms at Bo = 10³ in the same run (2026-12-24 21:47 UTC, load 1.0–1.1,
+//!   `taskset -c 1`, on a slow day: the cylinder took 12.1 ms on a quiet one), so above the 20 ms aimed at; the build
+//!   before gave 51.5 and 101 ms in the same minutes. Counted by `valgrind --tool=callgrind` (repeatable whatever the
+//!   load): 296 and 307 M instructions a state, 1.9 and 2.0 times the cylinder's 154 M (the build before: 568 and
+//!   676 M, 3.2 and 3.8 times its cylinder's 178 M); the annular meniscus is 76 and 111 M of them (313 and 449 M
+//!   before its Newton Jacobian was taken by forward differences on looser traces), and most of the rest the
+//!   condensation onto the surface's 121 unknowns (15 surface elements, both wall layers graded, against the
+//!   cylinder's 8).
 //!
 //! The setup checks that each state solves and that its error estimate of ω₁ is under 1e-6.
 
