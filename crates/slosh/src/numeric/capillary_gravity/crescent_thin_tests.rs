@@ -305,7 +305,12 @@ fn crescents_below_half_a_percent_are_refused() {
         assert_eq!(err.field, "fill_height_m", "h {h}");
         assert!(err.problem.contains("0.5 %"), "h {h}: {err:?}");
     }
-    for (h, bond) in [(0.00251, 10.0), (0.00251, 30.0), (0.003, 3.37), (0.003, 10.0)] {
+    for (h, bond) in [
+        (0.00251, 10.0),
+        (0.00251, 30.0),
+        (0.003, 3.37),
+        (0.003, 10.0),
+    ] {
         for k in 1..=4 {
             let mut s = state(&ring, h, 0.0, bond);
             s.liquid_volume_m3 *= 1.0 + 1e-13 * k as f64;
