@@ -197,7 +197,10 @@ impl CapillaryGravitySolver {
         input: &MeniscusInput,
     ) -> Result<CapillaryGravityModel, InputError> {
         let reference = tank.height_for_volume_m(input.liquid_volume_m3)?;
-        if tank.walls_meet_at_bottom() && reference < MIN_FILL_WALLS_MEETING * tank.height_m() {
+        // The floor with room for the rounding of a fill height given at it: its volume's height comes back within
+        // a few ulps of it, either side.
+        let floor = MIN_FILL_WALLS_MEETING * tank.height_m() * (1.0 - 1e-9);
+        if tank.walls_meet_at_bottom() && reference < floor {
             return Err(InputError::new(
                 "fill_height_m",
                 reference,
