@@ -162,32 +162,8 @@ fn thinnest_crescents_refine_within_the_estimate() {
         let (base, refined) =
             base_and_refined(&ring, &state(&ring, h, 0.0, bond), ContactLine::Free);
         let what = format!("h {h}, Bo {bond}");
-        let (m, e) = (&base.model, &base.error);
-        for (k, (a, b)) in m.modes.iter().zip(&refined.model.modes).enumerate() {
-            let e = e.modes[k];
-            for (name, change, bound) in [
-                ("ω", a.omega_rad_s - b.omega_rad_s, e.omega_rad_s),
-                ("m", a.mass_kg - b.mass_kg, e.mass_kg),
-                (
-                    "d",
-                    a.height_from_surface_m - b.height_from_surface_m,
-                    e.height_from_surface_m,
-                ),
-            ] {
-                eprintln!(
-                    "{what}, {name}{}: {:.2} of the estimate",
-                    k + 1,
-                    change.abs() / bound
-                );
-                assert!(
-                    change.abs() <= bound,
-                    "{what}, {name}{}: {change:e} ({bound:e})",
-                    k + 1
-                );
-            }
-        }
-        let change = m.fixed_mass_kg - refined.model.fixed_mass_kg;
-        assert!(change.abs() <= e.fixed_mass_kg, "{what}: m₀ {change:e}");
+        refines_within_the_estimate(&base, &refined, &what);
+        let m = &base.model;
         let d_omega = (m.modes[0].omega_rad_s / refined.model.modes[0].omega_rad_s - 1.0).abs();
         eprintln!("{what}: ω₁ moves by {d_omega:e} of itself");
         assert!(d_omega < 5e-3, "{what}: ω₁ {d_omega:e}");
@@ -316,35 +292,42 @@ fn crescents_below_half_a_percent_are_refused() {
             s.liquid_volume_m3 *= 1.0 + 1e-13 * k as f64;
             let (base, refined) = base_and_refined(&ring, &s, ContactLine::Free);
             let what = format!("h {h}, Bo {bond}, volume + {k}e-13");
-            for (j, (a, b)) in base
-                .model
-                .modes
-                .iter()
-                .zip(&refined.model.modes)
-                .enumerate()
-            {
-                let e = base.error.modes[j];
-                for (name, change, bound) in [
-                    ("ω", a.omega_rad_s - b.omega_rad_s, e.omega_rad_s),
-                    ("m", a.mass_kg - b.mass_kg, e.mass_kg),
-                    (
-                        "d",
-                        a.height_from_surface_m - b.height_from_surface_m,
-                        e.height_from_surface_m,
-                    ),
-                ] {
-                    assert!(
-                        change.abs() <= bound,
-                        "{what}, {name}{}: {change:e} ({bound:e})",
-                        j + 1
-                    );
-                }
-            }
-            let change = base.model.fixed_mass_kg - refined.model.fixed_mass_kg;
+            refines_within_the_estimate(&base, &refined, &what);
+        }
+    }
+}
+
+/// Every mode's ω, m and d and the fixed mass of `base` moved under refinement (to `refined`) by no more than
+/// `base`'s estimate; prints each change as a share of its estimate.
+fn refines_within_the_estimate(
+    base: &CapillaryGravityModel,
+    refined: &CapillaryGravityModel,
+    what: &str,
+) {
+    let (m, e) = (&base.model, &base.error);
+    for (k, (a, b)) in m.modes.iter().zip(&refined.model.modes).enumerate() {
+        let e = e.modes[k];
+        for (name, change, bound) in [
+            ("ω", a.omega_rad_s - b.omega_rad_s, e.omega_rad_s),
+            ("m", a.mass_kg - b.mass_kg, e.mass_kg),
+            (
+                "d",
+                a.height_from_surface_m - b.height_from_surface_m,
+                e.height_from_surface_m,
+            ),
+        ] {
+            eprintln!(
+                "{what}, {name}{}: {:.2} of the estimate",
+                k + 1,
+                change.abs() / bound
+            );
             assert!(
-                change.abs() <= base.error.fixed_mass_kg,
-                "{what}: m₀ {change:e}"
+                change.abs() <= bound,
+                "{what}, {name}{}: {change:e} ({bound:e})",
+                k + 1
             );
         }
     }
+    let change = m.fixed_mass_kg - refined.model.fixed_mass_kg;
+    assert!(change.abs() <= e.fixed_mass_kg, "{what}: m₀ {change:e}");
 }
